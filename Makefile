@@ -1,0 +1,30 @@
+# The README's two commands, and nothing clever:
+#   make demo   install what is missing, build (release), render the default stimuli, serve the study
+#   make test   install what is missing, build (release), run the whole test suite
+# A second run reinstalls and rebuilds nothing that is current.
+PRESET   := release
+BUILD    := build/$(PRESET)
+PERCEPT  := $(BUILD)/cli/percept
+JOBS     ?= 2
+
+ifeq ($(CI),true)
+export PERCEPT_WERROR := ON
+endif
+
+.PHONY: demo test deps build
+
+demo: build
+	scripts/demo.sh $(PERCEPT)
+
+test: build
+	ctest --preset $(PRESET) -j $(JOBS)
+
+build: deps
+	@test -f $(BUILD)/CMakeCache.txt || cmake --preset $(PRESET)
+	cmake --build --preset $(PRESET) -j $(JOBS)
+
+deps: node_modules/.package-lock.json
+	scripts/install-deps.sh build run test
+
+node_modules/.package-lock.json: package.json package-lock.json
+	npm ci --no-audit --no-fund

@@ -1,0 +1,13 @@
+#include "project_commands.hpp"
+
+#include "percept/core/cli.hpp"
+
+namespace percept::cli {
+
+void register_project_commands(CLI::App& app) {
+  add_unbuilt_verb(app, "study", "Build a whole study (render or fractalize, then the manifest)",
+                   9);
+  add_unbuilt_verb(app, "bench", "Run the benchmarks and the side-by-side comparisons", 9);
+}
+
+}  // namespace percept::cli

@@ -1,0 +1,15 @@
+# libpercept_core: what every part shares (errors, --json output, progress, logging, config
+# loading, verb registration). It depends on no part.
+add_library(percept_core
+  src/cli.cpp
+  src/config.cpp
+  src/json_locate.cpp
+  src/json_output.cpp
+  src/log.cpp
+  src/progress.cpp
+  ${PERCEPT_VERSION_CPP})
+add_dependencies(percept_core percept_version_stamp)
+target_include_directories(percept_core PUBLIC include)
+target_link_libraries(percept_core
+  PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11
+  PRIVATE percept_warnings)

@@ -1,0 +1,7 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace percept::metrics {
+// Adds this part's verbs to the `percept` command line.
+void register_commands(CLI::App& app);
+}  // namespace percept::metrics
