@@ -32,12 +32,12 @@ std::string first_line(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Percept: perceptual evaluation of temporally coherent stylization of 3D "
-               "animations.",
-               "percept"};
-  app.set_version_flag("--version",
-                       std::string("percept ") + percept::version() + " (git " +
-                           percept::git_hash() + ")");
+  CLI::App app{
+      "Percept: perceptual evaluation of temporally coherent stylization of 3D "
+      "animations.",
+      "percept"};
+  app.set_version_flag("--version", std::string("percept ") + percept::version() + " (git " +
+                                        percept::git_hash() + ")");
   auto& globals = percept::cli::mutable_globals();
   app.add_flag("--json", globals.json, "Print exactly one JSON object on stdout");
   app.add_flag("-q,--quiet", globals.quiet, "No progress output, errors only");

@@ -12,3 +12,5 @@ add_dependencies(percept_test_support percept)
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(gl)
+add_subdirectory(browser)

@@ -48,15 +48,22 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::string type_name(const nlohmann::json& value) {
   switch (value.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::boolean: return "a boolean";
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::boolean:
+      return "a boolean";
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned:
-    case nlohmann::json::value_t::number_float: return "a number";
-    case nlohmann::json::value_t::string: return "a string";
-    case nlohmann::json::value_t::array: return "an array";
-    case nlohmann::json::value_t::object: return "an object";
-    default: return "an unsupported value";
+    case nlohmann::json::value_t::number_float:
+      return "a number";
+    case nlohmann::json::value_t::string:
+      return "a string";
+    case nlohmann::json::value_t::array:
+      return "an array";
+    case nlohmann::json::value_t::object:
+      return "an object";
+    default:
+      return "an unsupported value";
   }
 }
 
@@ -119,9 +126,7 @@ void Node::expect_object() const {
   if (!value_->is_object()) fail("expected an object, got " + shown(*value_));
 }
 
-bool Node::has(std::string_view key) const {
-  return value_->is_object() && value_->contains(key);
-}
+bool Node::has(std::string_view key) const { return value_->is_object() && value_->contains(key); }
 
 const nlohmann::json& Node::require(std::string_view key) {
   expect_object();

@@ -2,9 +2,9 @@
 // Finds the byte offset of the value at a JSON pointer in a JSON text that already parsed.
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
-#include <string>
 
 namespace percept::config::detail {
 

@@ -65,8 +65,8 @@ void Progress::print(bool final_line) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
-  const double remaining =
-      rate > 0 && total_ > done ? static_cast<double>(total_ - done) / rate : (done >= total_ ? 0 : NAN);
+  const double remaining = rate > 0 && total_ > done ? static_cast<double>(total_ - done) / rate
+                                                     : (done >= total_ ? 0 : NAN);
   std::ostringstream line;
   if (mode_ == Mode::bar) {
     constexpr int width = 30;

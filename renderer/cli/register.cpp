@@ -1,12 +1,12 @@
-#include "percept/core/cli.hpp"
 #include "percept/render/commands.hpp"
+#include "verbs.hpp"
 
 namespace percept::render {
 
 void register_commands(CLI::App& app) {
-  cli::add_unbuilt_verb(app, "render", "Render the stimuli of a scene or study config", 5);
-  cli::add_unbuilt_verb(app, "preview", "Open an interactive window on a scene config", 5);
-  cli::add_unbuilt_verb(app, "fractalize", "Texture gallery, fractalization and study pairs", 7);
+  add_render_verb(app);
+  add_preview_verb(app);
+  add_fractalize_verb(app);
 }
 
 }  // namespace percept::render

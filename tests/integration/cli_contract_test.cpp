@@ -8,7 +8,7 @@
 using percept::test::run_percept;
 
 namespace {
-const std::vector<std::string> verbs = {"render", "fractalize", "metric", "stats",  "analyze",
+const std::vector<std::string> verbs = {"render", "fractalize", "metric", "stats",   "analyze",
                                         "serve",  "export",     "bench",  "preview", "study"};
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }

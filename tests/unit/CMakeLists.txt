@@ -1,1 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(analysis)
+add_subdirectory(metrics)
+add_subdirectory(render)
+add_subdirectory(server)

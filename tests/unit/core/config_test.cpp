@@ -83,8 +83,9 @@ TEST(Config, InvalidJsonNamesLineAndColumn) {
 
 TEST(Config, OneOfListsChoices) {
   auto doc = Document::parse(R"({"method": "shower-door"})", "m.json");
-  const std::string message = error_of(
-      [&] { doc.root().one_of("method", {"shower_door", "texture_mapping"}); });
+  const std::string message = error_of([&] {
+    doc.root().one_of("method", {"shower_door", "texture_mapping"});
+  });
   EXPECT_EQ(message,
             "m.json:1:12: at /method: expected one of shower_door, texture_mapping, got "
             "\"shower-door\"");
@@ -102,8 +103,7 @@ TEST(Config, RangeAndIntegerChecks) {
 
 TEST(Config, KeysWithSlashesAndEscapesAreLocated) {
   auto doc = Document::parse(R"({"a/b": {"x\"y": "no"}})", "e.json");
-  const std::string message =
-      error_of([&] { doc.root().object("a/b").boolean("x\"y"); });
+  const std::string message = error_of([&] { doc.root().object("a/b").boolean("x\"y"); });
   EXPECT_EQ(message, "e.json:1:18: at /a~1b/x\"y: expected true or false, got \"no\"");
 }
 

@@ -18,8 +18,13 @@ TEST(JsonOutput, NonFiniteBecomesNullWithWarning) {
 }
 
 TEST(JsonOutput, NumbersRoundTrip) {
-  const double values[] = {0.1, 1.0 / 3.0, 1e-300, 5e-324, 1.7976931348623157e308,
-                           -2.2250738585072014e-308, 123456789.123456789};
+  const double values[] = {0.1,
+                           1.0 / 3.0,
+                           1e-300,
+                           5e-324,
+                           1.7976931348623157e308,
+                           -2.2250738585072014e-308,
+                           123456789.123456789};
   for (double x : values) {
     std::ostringstream out;
     percept::json_output::emit(out, {{"x", x}});

@@ -1,0 +1,1 @@
+# Browser tests (label browser): Debian chromium driven by playwright-core.

@@ -1,0 +1,1 @@
+# Tests that need an OpenGL context (label gl).
