@@ -5,7 +5,7 @@
 namespace percept::render::patterns::media {
 
 Image make_hatching(int size, int variant, std::uint64_t seed) {
-  const HatchLayer layer = variant == 1 ? HatchLayer{44.0, 0.10, pi / 4, 0.03, 0.40, 0.12}
+  const HatchLayer layer = variant == 1 ? HatchLayer{44.0, 0.14, pi / 4, 0.04, 0.50, 0.12}
                                         : HatchLayer{60.0, 0.22, 0.42 * pi, 0.06, 0.55, 0.15};
   Image image(size, size, 1.0f);
   const std::vector<double> ink = hatch_ink(size, layer, seed);

@@ -34,7 +34,7 @@ Image make_paper(int size, int variant, std::uint64_t seed) {
   Image fibres(size, size, 0.0f);
   Rng rng(hash_combine({seed, 11}));
   if (variant == 1)
-    draw_fibres(fibres, rng, static_cast<int>(2600 * s * s), 40 * s, 0.7 * s, 1.0);
+    draw_fibres(fibres, rng, static_cast<int>(3200 * s * s), 36 * s, 0.55 * s, 1.0);
   else
     draw_fibres(fibres, rng, static_cast<int>(500 * s * s), 70 * s, 1.1 * s, 0.7);
   const PeriodicFbm formation(6, 5, 0.55, hash_combine({seed, 12}));
@@ -53,7 +53,7 @@ Image make_paper(int size, int variant, std::uint64_t seed) {
     }
   }
   Image image(size, size);
-  const double relief = (variant == 1 ? 0.22 : 0.09) / s;
+  const double relief = (variant == 1 ? 0.13 : 0.2) / s;
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
       auto h = [&](int i, int j) {

@@ -34,7 +34,7 @@ Image make_pigments(int size, int variant, std::uint64_t seed) {
       height *= 1.0 + 0.12 * (warp_on_top ? streak_v(u * threads * 6, v * threads / 2)
                                           : streak_h(u * threads / 2, v * threads * 6));
       const double canvas = 0.5 + 0.42 * height;
-      const double density = std::clamp(0.55 + 0.55 * wash(u, v), 0.0, 1.2);
+      const double density = std::clamp(0.5 + 1.1 * wash(u, v), 0.05, 1.4);
       const double grain = grains[static_cast<std::size_t>(y) * size + x];
       const double absorb =
           (variant == 1 ? 0.9 : 0.75) * density * (0.45 + 0.75 * (1.0 - height)) + 0.12 * grain;
