@@ -7,11 +7,11 @@ namespace percept::render::patterns::media {
 Image make_cross_hatching(int size, int variant, std::uint64_t seed) {
   std::vector<HatchLayer> layers;
   if (variant == 1) {
-    layers = {{40.0, 0.12, pi / 4, 0.03, 0.5, 0.12}, {40.0, 0.12, -pi / 4, 0.03, 0.5, 0.12}};
+    layers = {{40.0, 0.12, pi / 4, 0.03, 0.6, 0.12}, {40.0, 0.12, -pi / 4, 0.03, 0.6, 0.12}};
   } else {
-    layers = {{56.0, 0.18, 0.0, 0.05, 0.65, 0.15},
-              {50.0, 0.18, pi / 3, 0.05, 0.65, 0.15},
-              {46.0, 0.18, 2 * pi / 3, 0.05, 0.7, 0.15}};
+    layers = {{44.0, 0.18, 0.0, 0.05, 0.78, 0.12},
+              {40.0, 0.18, pi / 3, 0.05, 0.78, 0.12},
+              {36.0, 0.18, 2 * pi / 3, 0.05, 0.82, 0.12}};
   }
   Image image(size, size, 0.97f);
   for (std::size_t k = 0; k < layers.size(); ++k) {

@@ -12,15 +12,14 @@ Image make_irregular(int size, int variant, std::uint64_t seed) {
     const PeriodicFbm warp_x(4, 3, 0.5, hash_combine({seed, 1}));
     const PeriodicFbm warp_y(4, 3, 0.5, hash_combine({seed, 2}));
     const PeriodicFbm grain(16, 3, 0.5, hash_combine({seed, 3}));
-    const double joint = 3.0 / size;  // joint half-width, tile units
+    const double joint = 2.0 / 512;  // joint half-width, tile units
     for (int y = 0; y < size; ++y) {
       for (int x = 0; x < size; ++x) {
         double u = (x + 0.5) / size, v = (y + 0.5) / size;
         const double wu = u + 0.025 * warp_x(u, v), wv = v + 0.025 * warp_y(u, v);
         const WorleySample w = cells(wu, wv);
         const double tone = 0.45 + 0.4 * static_cast<double>(mix64(w.id + seed) >> 40) / 16777216.0;
-        const double gap = w.f2 - w.f1;
-        const double stone = smoothstep(joint, 2.2 * joint, gap);
+        const double stone = smoothstep(joint, 2.0 * joint, w.edge);
         const double value = mix(0.12, tone * (0.92 + 0.08 * grain(u, v)), stone);
         image.at(x, y) = static_cast<float>(value);
       }

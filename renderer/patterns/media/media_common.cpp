@@ -35,7 +35,8 @@ PeriodicWorley::PeriodicWorley(int cells, std::uint64_t seed, double jitter)
 WorleySample PeriodicWorley::operator()(double u, double v) const {
   const double x = u * cells_, y = v * cells_;
   const auto cx = static_cast<long long>(std::floor(x)), cy = static_cast<long long>(std::floor(y));
-  WorleySample s{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0};
+  WorleySample s{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), 0.0, 0};
+  double p1x = 0, p1y = 0, p2x = 0, p2y = 0;  // offsets of the nearest two, cell units
   for (long long j = cy - 2; j <= cy + 2; ++j) {
     for (long long i = cx - 2; i <= cx + 2; ++i) {
       const int wi = wrap_index(i, cells_), wj = wrap_index(j, cells_);
@@ -45,13 +46,21 @@ WorleySample PeriodicWorley::operator()(double u, double v) const {
       const double d = dx * dx + dy * dy;  // squared, in cell units
       if (d < s.f1) {
         s.f2 = s.f1;
+        p2x = p1x;
+        p2y = p1y;
         s.f1 = d;
+        p1x = dx;
+        p1y = dy;
         s.id = k;
       } else if (d < s.f2) {
         s.f2 = d;
+        p2x = dx;
+        p2y = dy;
       }
     }
   }
+  const double separation = std::hypot(p2x - p1x, p2y - p1y);
+  s.edge = (s.f2 - s.f1) / (2.0 * separation) / cells_;  // (d2² − d1²) / (2 |p2 − p1|)
   s.f1 = std::sqrt(s.f1) / cells_;
   s.f2 = std::sqrt(s.f2) / cells_;
   return s;

@@ -57,6 +57,7 @@ std::vector<double> gabor_tile(int size, double cycles, double relative_bandwidt
 // nearest cell.
 struct WorleySample {
   double f1, f2;
+  double edge;  // distance to the bisector of the two nearest points: the cell border
   std::uint64_t id;
 };
 class PeriodicWorley {

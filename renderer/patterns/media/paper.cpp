@@ -12,7 +12,7 @@ void draw_fibres(Image& height, Rng& rng, int count, double length, double width
   for (int f = 0; f < count; ++f) {
     const double len = length * rng.uniform(0.5, 1.5);
     const auto curve = random_curve(rng, rng.uniform() * size, rng.uniform() * size,
-                                    rng.uniform(0, 2 * pi), len, 0.75, 0.12);
+                                    rng.uniform(0, 2 * pi), len, 0.75, 0.035);
     const double w = width * rng.uniform(0.7, 1.3);
     const double a = amp * rng.uniform(0.5, 1.0) * (rng.uniform() < 0.25 ? -0.6 : 1.0);
     const double reach = 2.5 * w;
@@ -34,7 +34,7 @@ Image make_paper(int size, int variant, std::uint64_t seed) {
   Image fibres(size, size, 0.0f);
   Rng rng(hash_combine({seed, 11}));
   if (variant == 1)
-    draw_fibres(fibres, rng, static_cast<int>(3200 * s * s), 36 * s, 0.55 * s, 1.0);
+    draw_fibres(fibres, rng, static_cast<int>(2600 * s * s), 48 * s, 0.55 * s, 1.0);
   else
     draw_fibres(fibres, rng, static_cast<int>(500 * s * s), 70 * s, 1.1 * s, 0.7);
   const PeriodicFbm formation(6, 5, 0.55, hash_combine({seed, 12}));
@@ -47,13 +47,15 @@ Image make_paper(int size, int variant, std::uint64_t seed) {
       double h = 0.6 * fibres.at(x, y) + 0.15 * fine(u, v);
       if (variant == 2) {
         const WorleySample w = bumps(u, v);
-        h += 4.0 * std::sqrt(w.f1 * 26.0) * 0.5 + 0.6 * formation(u, v);
+        // Rounded domes on the cells, creases between them (cold-pressed paper).
+        const double r = std::min(w.f1 * 26.0, 1.0);
+        h += -1.3 * r * r + 0.8 * formation(u, v);
       }
       height[static_cast<std::size_t>(y) * size + x] = h;
     }
   }
   Image image(size, size);
-  const double relief = (variant == 1 ? 0.13 : 0.2) / s;
+  const double relief = (variant == 1 ? 0.16 : 0.2) / s;
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
       auto h = [&](int i, int j) {
