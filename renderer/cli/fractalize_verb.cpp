@@ -155,6 +155,7 @@ struct StudyArgs {
   std::string out;
   bool force = false;
   bool no_contact_sheet = false;
+  unsigned threads = 0;
 };
 
 void run_study(const StudyArgs& a) {
@@ -164,6 +165,7 @@ void run_study(const StudyArgs& a) {
   options.out = a.out.empty() ? fs::path("stimuli") / config.study_id : fs::path(a.out);
   options.force = a.force;
   options.contact_sheet = !a.no_contact_sheet;
+  options.threads = a.threads;
   std::size_t total = config.sets.size() * config.classes.size() + config.textures.size();
   Progress progress("fractalize study", total);
   options.tick = [&progress] { progress.tick(); };
@@ -243,6 +245,8 @@ void add_fractalize_verb(CLI::App& app) {
   s->add_option("--out", study.out, "Output folder (default stimuli/<study_id>)");
   s->add_flag("--force", study.force, "Rebuild every pair, even the current ones");
   s->add_flag("--no-contact-sheet", study.no_contact_sheet, "Skip contact_sheet.png");
+  s->add_option("--threads", study.threads, "Worker threads (0: one per hardware thread)")
+      ->capture_default_str();
   s->callback([] { run_study(study); });
 }
 

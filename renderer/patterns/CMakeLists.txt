@@ -24,4 +24,4 @@ target_sources(percept_render PRIVATE
   media/noise.cpp
   media/grid.cpp)
 target_include_directories(percept_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(percept_render PRIVATE OpenImageIO::OpenImageIO OpenSSL::Crypto)
+target_link_libraries(percept_render PRIVATE OpenImageIO::OpenImageIO OpenSSL::Crypto Threads::Threads)

@@ -1,8 +1,13 @@
 #include "percept/render/patterns/study.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <exception>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "percept/core/config.hpp"
 #include "percept/core/errors.hpp"
@@ -237,9 +242,14 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
   const fs::path manifest_path = out / "manifest.json";
   const json previous = options.force ? json::object() : read_previous_manifest(manifest_path);
   StudyBuildResult result;
-  json items = json::array();
-  std::map<std::string, std::pair<Image, Image>> sheet_images;  // id → (original, fractalized)
-  for (const Item& it : plan(c)) {
+  const std::vector<Item> plan_items = plan(c);
+  const std::size_t n = plan_items.size();
+  std::vector<json> built_items(n);
+  std::vector<char> rebuilt(n, 0);
+  std::vector<std::pair<Image, Image>> images(n);  // (original, fractalized) for the sheet
+  // Items are independent: build them on a few threads (the outputs do not depend on it).
+  auto build_one = [&](std::size_t i) {
+    const Item& it = plan_items[i];
     const std::string stem = it.set + "/" + (it.gallery ? it.group : slug(it.group));
     const std::string original = stem + ".png", distorted = stem + "_fractalized.png",
                       pair = stem + "_pair.png";
@@ -249,7 +259,6 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
     const json old = previous.contains(it.id) ? previous[it.id] : json();
     if (is_current(old, it, out)) {
       item["files"] = old["files"];
-      ++result.skipped;
     } else {
       Image texture = it.gallery ? make_medium(it.request) : read_gray(it.user.file);
       texture = quantized(texture, c.bits);  // fractalize what the participant will see
@@ -265,11 +274,41 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
       item["files"] = {{"original", file_entry(out, original)},
                        {"distorted", file_entry(out, distorted)},
                        {"pair", file_entry(out, pair)}};
-      ++result.built;
-      if (options.contact_sheet) sheet_images[it.id] = {std::move(texture), std::move(fractal)};
+      rebuilt[i] = 1;
+      if (options.contact_sheet) images[i] = {std::move(texture), std::move(fractal)};
     }
-    items.push_back(item);
+    built_items[i] = std::move(item);
     if (options.tick) options.tick();
+  };
+  for (const Item& it : plan_items) fs::create_directories(out / it.set);
+  unsigned threads = options.threads > 0 ? options.threads : std::thread::hardware_concurrency();
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(n)));
+  std::atomic<std::size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < n; i = next++) {
+      try {
+        build_one(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = n;  // stop the others
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  json items = json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    items.push_back(built_items[i]);
+    if (rebuilt[i])
+      ++result.built;
+    else
+      ++result.skipped;
   }
   result.manifest_json = {{"format", "percept-manifest/1"},
                           {"study_id", c.study_id},
@@ -278,20 +317,19 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
                           {"items", items}};
   if (options.contact_sheet && (result.built > 0 || !fs::exists(out / "contact_sheet.png"))) {
     // One row of originals and one of fractalized textures per set, as in thesis Fig. 10.2.
-    for (const json& item : items) {
-      const std::string id = item["id"];
-      if (!sheet_images.count(id))
-        sheet_images[id] = {read_gray(out / item["files"]["original"]["path"].get<std::string>()),
-                            read_gray(out / item["files"]["distorted"]["path"].get<std::string>())};
+    for (std::size_t i = 0; i < n; ++i) {
+      const json& files = items[i]["files"];
+      if (images[i].first.empty())
+        images[i] = {read_gray(out / files["original"]["path"].get<std::string>()),
+                     read_gray(out / files["distorted"]["path"].get<std::string>())};
     }
     std::vector<std::vector<const Image*>> rows;
     for (const StudySet& set : c.sets) {
       std::vector<const Image*> top, bottom;
-      for (const json& item : items) {
-        if (item["attributes"]["set"] != set.name) continue;
-        const auto& images = sheet_images.at(item["id"].get<std::string>());
-        top.push_back(&images.first);
-        bottom.push_back(&images.second);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (plan_items[i].set != set.name) continue;
+        top.push_back(&images[i].first);
+        bottom.push_back(&images[i].second);
       }
       rows.push_back(top);
       rows.push_back(bottom);

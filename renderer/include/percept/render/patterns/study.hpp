@@ -59,7 +59,8 @@ struct StudyBuildOptions {
   std::filesystem::path out;
   bool force = false;          // rebuild every item
   bool contact_sheet = true;   // out/contact_sheet.png: originals and fractalized, per set
-  std::function<void()> tick;  // called once per item
+  unsigned threads = 0;        // 0: one per hardware thread
+  std::function<void()> tick;  // called once per item (from the worker threads)
 };
 
 struct StudyBuildResult {
