@@ -253,6 +253,54 @@ TEST(FractalizeCli, StudyConfigErrorsNameTheJsonPath) {
   EXPECT_NE(b.err.find("sum to 1"), std::string::npos) << b.err;
 }
 
+TEST(FractalizeCli, StudyTakesAUsersTexture) {
+  TempDir tmp;
+  // A user's non-tileable texture: a gallery texture cropped, so it does not wrap.
+  ASSERT_EQ(run_percept({"fractalize", "gallery", "--set", "S1", "--classes", "noise", "--size",
+                         "80", "--out", (tmp.path() / "g").string(), "--quiet"})
+                .exit_code,
+            0);
+  {
+    auto in = OIIO::ImageInput::open((tmp.path() / "g" / "S1" / "noise.png").string());
+    std::vector<unsigned char> px(80 * 80);
+    in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT8, px.data());
+    std::vector<unsigned char> cropped;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 50; ++x) cropped.push_back(px[y * 80 + x]);
+    auto o = OIIO::ImageOutput::create((tmp.path() / "mine.png").string());
+    o->open((tmp.path() / "mine.png").string(), OIIO::ImageSpec(50, 64, 1, OIIO::TypeDesc::UINT8));
+    o->write_image(OIIO::TypeDesc::UINT8, cropped.data());
+    o->close();
+  }
+  const fs::path config = write_config(
+      tmp.path(), "[0.5, 0.3333333333333333, 0.16666666666666666]",
+      R"(, "classes": ["grid"], "textures": [{"set": "S2", "class": "My scan", "label": "Scan",
+           "file": "mine.png", "tileable": false}])");
+  const fs::path out = tmp.path() / "out";
+  const auto r =
+      run_percept({"fractalize", "study", config.string(), "--out", out.string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["items"], 3);
+  std::ifstream in(out / "manifest.json");
+  const json m = json::parse(in);
+  const json& mine = m["items"][2];
+  EXPECT_EQ(mine["id"], "S2-my-scan");
+  EXPECT_EQ(mine["group"], "My scan");
+  EXPECT_EQ(mine["label"], "Scan");
+  EXPECT_EQ(mine["attributes"]["tileable"], false);
+  const PngInfo info = png_info(out / mine["files"]["distorted"]["path"].get<std::string>());
+  EXPECT_EQ(info.width, 50);
+  EXPECT_EQ(info.height, 64);
+  EXPECT_NEAR(info.mean, png_info(tmp.path() / "mine.png").mean, 2.0 / 255);
+  // Replacing the user's file makes its pair stale, and only its pair.
+  fs::copy_file(tmp.path() / "g" / "S1" / "noise.png", tmp.path() / "mine.png",
+                fs::copy_options::overwrite_existing);
+  const auto again =
+      run_percept({"fractalize", "study", config.string(), "--out", out.string(), "--json"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(json::parse(again.out)["built"], 1);
+}
+
 TEST(FractalizeCli, RepositoryStudyConfigLoads) {
   TempDir tmp;
   // The committed config, at a small size through a copy (the size key is all that changes).
