@@ -68,6 +68,8 @@ Image make_near_regular(int size, int variant, std::uint64_t seed) {
         const auto i0 = static_cast<long long>(std::floor(cx / sx));
         for (long long i = i0 - 1; i <= i0 + 1; ++i) {
           const Motif m = motif_at(i, j);
+          const double reach = radius * m.scale + 1.0;
+          if (std::abs(cx - m.x) > reach || std::abs(cy - m.y) > reach) continue;
           const double cover = motif_cover(variant, m, cx - m.x, cy - m.y, radius);
           white = std::min(white, 1.0 - m.ink * cover);
         }
