@@ -108,7 +108,8 @@ StudyConfig load_study_config(const fs::path& file) {
   // The root's other keys (the study protocol) are not ours to refuse.
   json canonical = {{"study_id", c.study_id},
                     {"stimuli", doc.json().at("stimuli")},
-                    {"generator", kStimuliGeneratorVersion}};
+                    {"generator", kStimuliGeneratorVersion},
+                    {"percept", percept::version()}};
   c.config_hash = sha256_hex(canonical.dump());
   return c;
 }

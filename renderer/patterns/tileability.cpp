@@ -29,9 +29,9 @@ SeamStatistics seam_statistics(const Image& image, bool columns) {
   return s;
 }
 
-bool looks_tileable(const Image& image) {
+bool looks_tileable(const Image& image, double margin) {
   const SeamStatistics c = seam_statistics(image, true), r = seam_statistics(image, false);
-  return c.seam <= c.interior_max && r.seam <= r.interior_max;
+  return c.seam <= margin * c.interior_max && r.seam <= margin * r.interior_max;
 }
 
 }  // namespace percept::render::patterns

@@ -148,6 +148,23 @@ TEST(FractalizeCli, ApplyKeepsTheMeanAndRefusesBadWeights) {
             2);
 }
 
+TEST(FractalizeCli, SixteenBitsInAndOut) {
+  TempDir tmp;
+  ASSERT_EQ(run_percept({"fractalize", "gallery", "--set", "S1", "--classes", "noise", "--size",
+                         "64", "--bits", "16", "--out", tmp.path().string(), "--quiet"})
+                .exit_code,
+            0);
+  const fs::path in = tmp.path() / "S1" / "noise.png", out = tmp.path() / "noise16.png";
+  ASSERT_EQ(
+      run_percept({"fractalize", "apply", in.string(), out.string(), "--bits", "16"}).exit_code, 0);
+  for (const fs::path& file : {in, out}) {
+    auto image = OIIO::ImageInput::open(file.string());
+    ASSERT_TRUE(image);
+    EXPECT_EQ(image->spec().format, OIIO::TypeDesc::UINT16) << file;
+  }
+  EXPECT_NEAR(png_info(out).mean, png_info(in).mean, 0.5 / 65535 + 1e-6);
+}
+
 TEST(FractalizeCli, ApplyWarnsAboutANonTileableInputUnlessDeclared) {
   TempDir tmp;
   // A horizontal ramp: its seam jumps from white to black.

@@ -12,6 +12,7 @@
 #include "percept/render/patterns/gallery.hpp"
 #include "percept/render/patterns/image_io.hpp"
 #include "percept/render/patterns/random.hpp"
+#include "percept/render/patterns/tileability.hpp"
 
 namespace pt = percept::render::patterns;
 constexpr double pi = std::numbers::pi;
@@ -156,6 +157,13 @@ TEST(Fractalize, LinearKeepsTheMeanOfEveryGalleryTexture) {
       EXPECT_NEAR(pt::moments(f).mean, pt::moments(t).mean, 0.5 / 255)
           << pt::class_name(medium) << " S" << variant;
     }
+  }
+}
+
+TEST(Fractalize, IntegerScalesKeepAGalleryTextureTileable) {
+  for (pt::MediumClass medium : pt::all_classes()) {
+    const pt::Image t = pt::make_medium({medium, 2, 128, 4});
+    EXPECT_TRUE(pt::looks_tileable(pt::fractalize(t, {}))) << pt::class_name(medium);
   }
 }
 

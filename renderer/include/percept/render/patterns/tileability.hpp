@@ -17,7 +17,10 @@ struct SeamStatistics {
 // columns: pairs of columns (x, x+1) and the seam (W−1, 0); otherwise rows.
 SeamStatistics seam_statistics(const Image& image, bool columns);
 
-// The seam is no rougher than the roughest interior neighbour pair, in both directions.
-bool looks_tileable(const Image& image);
+// The seam is statistically one more neighbour pair: at most `margin` times the roughest of the
+// interior pairs, in both directions. (Without a margin a periodic texture would fail 1 time in
+// W, whenever its seam happens to be its roughest pair; a seam that is not periodic is rougher
+// than every interior pair by far for any texture with some spatial correlation.)
+bool looks_tileable(const Image& image, double margin = 1.25);
 
 }  // namespace percept::render::patterns
