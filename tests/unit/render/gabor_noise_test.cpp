@@ -50,12 +50,15 @@ TEST(GaborNoise, TileEqualsPointEvaluation) {
   // A kernel radius larger than half the period exercises the wrap-around of the splats.
   const pt::GaborNoise2D noise(params(0.1, 0.045, 1.0, 0.5), 7, 40.0);
   ASSERT_GT(noise.radius(), 20.0);
-  const int size = 40;
-  const std::vector<double> tile = noise.render_tile(size);
   const double sigma = std::sqrt(noise.variance());
-  for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x)
-      ASSERT_NEAR(tile[y * size + x], noise(x + 0.5, y + 0.5), 1e-9 * sigma) << x << "," << y;
+  for (int size : {40, 64, 25}) {  // one, 0.625 and 1.6 units per pixel
+    const double pixel = 40.0 / size;
+    const std::vector<double> tile = noise.render_tile(size);
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x)
+        ASSERT_NEAR(tile[y * size + x], noise((x + 0.5) * pixel, (y + 0.5) * pixel), 1e-9 * sigma)
+            << size << ": " << x << "," << y;
+  }
 }
 
 TEST(GaborNoise, VarianceMatchesLagaeEquation10WithPhase) {
