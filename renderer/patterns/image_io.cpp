@@ -61,6 +61,8 @@ void write_gray_png(const std::filesystem::path& file, const Image& image, int b
   if (!output) throw RuntimeError("cannot write '" + file.string() + "': " + OIIO_NS::geterror());
   OIIO_NS::ImageSpec spec(image.width, image.height, 1,
                           bits == 16 ? OIIO_NS::TypeDesc::UINT16 : OIIO_NS::TypeDesc::UINT8);
+  // zlib level 3: half the time of the default 6 for 4 % larger files (measured on the gallery).
+  spec.attribute("png:compressionLevel", 3);
   if (!output->open(file.string(), spec))
     throw RuntimeError("cannot write '" + file.string() + "': " + output->geterror());
   const bool ok = bits == 16 ? output->write_image(OIIO_NS::TypeDesc::UINT16, wide.data())
