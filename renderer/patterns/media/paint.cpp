@@ -2,6 +2,7 @@
 // it and dry-brush breaks where the paint runs out. S1 long strokes in one general direction;
 // S2 short broad dabs in every direction.
 #include "media/media_common.hpp"
+#include "percept/render/patterns/tileable_noise.hpp"
 
 namespace percept::render::patterns::media {
 
@@ -9,6 +10,7 @@ Image make_paint(int size, int variant, std::uint64_t seed) {
   const double s = size / 512.0;
   Image image(size, size, 0.78f);
   Rng rng(hash_combine({seed, 21}));
+  const PeriodicFbm field(variant == 1 ? 3 : 4, 3, 0.5, hash_combine({seed, 22}));
   const int strokes = variant == 1 ? 420 : 900;
   constexpr int bristles = 48;
   for (int k = 0; k < strokes; ++k) {
@@ -16,9 +18,12 @@ Image make_paint(int size, int variant, std::uint64_t seed) {
     const double width = s * (variant == 1 ? rng.uniform(9, 18) : rng.uniform(12, 22));
     const double angle = variant == 1 ? 0.45 + 0.22 * rng.normal() : rng.uniform(0, pi);
     const double bend = rng.uniform(-0.25, 0.25);
-    const double tone = variant == 1 ? rng.uniform(0.15, 0.85) : rng.uniform(0.25, 0.9);
     const double dry = rng.uniform(0.1, 0.6);
     const double cx = rng.uniform() * size, cy = rng.uniform() * size;
+    // A painting's tones are coherent in places: the stroke takes the underlying value of a
+    // slowly varying field, with some jitter.
+    const double tone =
+        std::clamp(0.52 + 0.8 * field(cx / size, cy / size) + rng.uniform(-0.12, 0.12), 0.08, 0.95);
     // Bristle profile across the stroke: smoothed random values in [0, 1].
     double raw[bristles + 2];
     for (double& r : raw) r = rng.uniform();
