@@ -162,7 +162,7 @@ void run_study(const StudyArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   const pt::StudyConfig config = pt::load_study_config(a.config);
   pt::StudyBuildOptions options;
-  options.out = a.out.empty() ? fs::path("stimuli") / config.study_id : fs::path(a.out);
+  options.out = a.out.empty() ? fs::path("var") / "stimuli" / config.study_id : fs::path(a.out);
   options.force = a.force;
   options.contact_sheet = !a.no_contact_sheet;
   options.threads = a.threads;
@@ -242,7 +242,7 @@ void add_fractalize_verb(CLI::App& app) {
   s->add_option("CONFIG", study.config, "Study config (stimuli_configs/fractalization_study.json)")
       ->required()
       ->check(CLI::ExistingFile);
-  s->add_option("--out", study.out, "Output folder (default stimuli/<study_id>)");
+  s->add_option("--out", study.out, "Output folder (default var/stimuli/<study_id>)");
   s->add_flag("--force", study.force, "Rebuild every pair, even the current ones");
   s->add_flag("--no-contact-sheet", study.no_contact_sheet, "Skip contact_sheet.png");
   s->add_option("--threads", study.threads, "Worker threads (0: one per hardware thread)")
