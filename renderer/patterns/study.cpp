@@ -62,6 +62,12 @@ StudyConfig load_study_config(const fs::path& file) {
   for (config::Node s : stimuli.array("sets")) {
     StudySet set;
     set.name = s.string("name");
+    // The name is a folder of the output: letters, digits, '-' and '_' only.
+    if (set.name.empty() ||
+        set.name.find_first_not_of(
+            "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_") !=
+            std::string::npos)
+      s.fail_at("name", "a set name is letters, digits, '-' and '_' (it names a folder)");
     const std::int64_t seed = s.integer("seed");
     if (seed < 0) s.fail_at("seed", "seed must be a non-negative integer");
     set.seed = static_cast<std::uint64_t>(seed);

@@ -268,6 +268,12 @@ TEST(FractalizeCli, StudyConfigErrorsNameTheJsonPath) {
   EXPECT_EQ(b.exit_code, 1);
   EXPECT_NE(b.err.find("/stimuli/fractalization"), std::string::npos) << b.err;
   EXPECT_NE(b.err.find("sum to 1"), std::string::npos) << b.err;
+  const fs::path escape = tmp.path() / "escape.json";
+  std::ofstream(escape) << R"({"stimuli": {"sets": [{"name": "../up", "seed": 1, "variant": 1}]}})";
+  const auto e =
+      run_percept({"fractalize", "study", escape.string(), "--out", (tmp.path() / "out").string()});
+  EXPECT_EQ(e.exit_code, 1);
+  EXPECT_NE(e.err.find("/stimuli/sets/0/name"), std::string::npos) << e.err;
 }
 
 TEST(FractalizeCli, StudyTakesAUsersTexture) {
