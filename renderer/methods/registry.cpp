@@ -1,0 +1,50 @@
+#include "methods/registry.hpp"
+
+#include "percept/core/errors.hpp"
+
+namespace percept::render {
+
+std::unique_ptr<Method> make_plain_method(config::Node& params, const Scene& scene);
+
+const std::vector<MethodInfo>& methods() {
+  // One line per method; the stylization methods of issue #6 go here.
+  static const std::vector<MethodInfo> table = {
+      {"plain", "Gouraud-shaded base colours (Lambert + ambient), the baseline", make_plain_method},
+  };
+  return table;
+}
+
+namespace {
+
+const MethodInfo* find(const std::string& name) {
+  for (const auto& info : methods())
+    if (info.name == name) return &info;
+  return nullptr;
+}
+
+std::string known() {
+  std::string names;
+  for (const auto& info : methods()) names += (names.empty() ? "" : ", ") + info.name;
+  return names;
+}
+
+}  // namespace
+
+void validate_method(const std::string& name, config::Node& node, const Scene& scene) {
+  const auto* info = find(name);
+  if (!info) node.fail_at("name", "unknown method '" + name + "'; known methods: " + known());
+  info->create(node, scene);
+  node.finish();
+}
+
+std::unique_ptr<Method> create_method(const MethodSpec& spec, const Scene& scene) {
+  const auto* info = find(spec.name);
+  if (!info) throw RuntimeError("unknown method '" + spec.name + "'");
+  auto document = config::Document::parse(spec.params.dump(), "method " + spec.where);
+  auto node = document.root();
+  auto method = info->create(node, scene);
+  node.finish();
+  return method;
+}
+
+}  // namespace percept::render
