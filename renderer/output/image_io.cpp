@@ -70,6 +70,8 @@ void write_exr(const std::filesystem::path& file, int width, int height,
   OIIO::ImageSpec spec(width, height, static_cast<int>(channels.size()), OIIO::TypeDesc::FLOAT);
   spec.channelnames = channels;
   spec.attribute("compression", "zip");
+  // OpenEXR stamps the current time otherwise: a fixed stamp keeps the bytes deterministic.
+  spec.attribute("DateTime", "2000:01:01 00:00:00");
   write(file, spec, pixels.data());
 }
 
@@ -78,6 +80,8 @@ void write_exr(const std::filesystem::path& file, int width, int height,
   OIIO::ImageSpec spec(width, height, static_cast<int>(channels.size()), OIIO::TypeDesc::UINT32);
   spec.channelnames = channels;
   spec.attribute("compression", "zip");
+  // OpenEXR stamps the current time otherwise: a fixed stamp keeps the bytes deterministic.
+  spec.attribute("DateTime", "2000:01:01 00:00:00");
   write(file, spec, pixels.data());
 }
 

@@ -1,1 +1,6 @@
-# Tests that need an OpenGL context (label gl).
+# Tests that need an OpenGL context (label gl). They run on OSMesa (llvmpipe) in CI.
+percept_add_test(render_gl_test LABELS gl
+  SOURCES context_gltest.cpp gbuffer_gltest.cpp motion_vectors_gltest.cpp
+  LIBS percept_render)
+target_include_directories(render_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
+percept_add_test(render_cli_gl_test LABELS gl SOURCES render_cli_gltest.cpp LIBS nlohmann_json::nlohmann_json)

@@ -1,0 +1,149 @@
+// The three back ends run the same rendering code: OSMesa and EGL (both llvmpipe here) give the
+// same bytes; a hidden GLFW window (under an Xvfb the test starts when there is no display) too.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "gl_scene_support.hpp"
+#include "percept/core/errors.hpp"
+#include "percept/render/frame_renderer.hpp"
+#include "percept/render/window.hpp"
+
+namespace percept::render::test {
+namespace {
+
+const char* kScene = R"({"name": "backends", "resolution": [64, 48], "outlines": {"width": 2},
+  "camera": {"eye": [1, 1.2, 3], "target": [0, 0.5, 0]},
+  "objects": [{"mesh": {"type": "pitcher"}, "color": [0.8, 0.5, 0.3]},
+              {"mesh": {"type": "plane", "size": [4, 4]}, "color": [0.6, 0.7, 0.9]}]})";
+
+std::vector<std::uint8_t> render_with(Context& context) {
+  context.make_current();
+  const auto scene = scene_from(kScene);
+  FrameRenderer renderer(scene);
+  renderer.render(0);
+  return renderer.read_color(0).data8;
+}
+
+TEST(ContextGLTest, OsmesaOffersCoreProfile45) {
+  auto context = create_context({Backend::osmesa});
+  EXPECT_NE(context->description().find("OSMesa: 4.5"), std::string::npos)
+      << context->description();
+  EXPECT_EQ(context->backend(), Backend::osmesa);
+}
+
+TEST(ContextGLTest, EglRendersTheSameBytesAsOsmesa) {
+  std::vector<std::uint8_t> reference;
+  {
+    auto osmesa = create_context({Backend::osmesa});
+    reference = render_with(*osmesa);
+  }
+  std::unique_ptr<Context> egl;
+  try {
+    egl = create_context({Backend::egl});
+  } catch (const RuntimeError& e) {
+    GTEST_SKIP() << "no EGL display here: " << e.what();
+  }
+  std::printf("EGL: %s\n", egl->description().c_str());
+  const auto pixels = render_with(*egl);
+  ASSERT_EQ(pixels.size(), reference.size());
+  if (egl->description().find("llvmpipe") != std::string::npos) {
+    EXPECT_TRUE(pixels == reference);
+  } else {
+    // Another rasterizer: the same picture up to rounding at edges.
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+      differing += std::abs(pixels[i] - reference[i]) > 8;
+    EXPECT_LT(differing, pixels.size() / 50);
+  }
+}
+
+// Starts Xvfb on a free display (it writes the number to a pipe) when none is set.
+class Xvfb {
+ public:
+  Xvfb() {
+    const char* display = std::getenv("DISPLAY");
+    if (display && *display) return;
+    if (access("/usr/bin/Xvfb", X_OK) != 0) return;
+    int fds[2];
+    if (pipe(fds) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      close(fds[0]);
+      const std::string fd = std::to_string(fds[1]);
+      execl("/usr/bin/Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "320x240x24",
+            "-nolisten", "tcp", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(fds[1]);
+    char buffer[32] = {};
+    const auto n = read(fds[0], buffer, sizeof buffer - 1);
+    close(fds[0]);
+    if (n > 0) {
+      std::string number(buffer, static_cast<std::size_t>(n));
+      while (!number.empty() && (number.back() == '\n')) number.pop_back();
+      setenv("DISPLAY", (":" + number).c_str(), 1);
+    }
+  }
+  ~Xvfb() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      waitpid(pid_, nullptr, 0);
+      unsetenv("DISPLAY");
+    }
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+TEST(ContextGLTest, GlfwWindowRendersTheSameImage) {
+  std::vector<std::uint8_t> reference;
+  {
+    auto osmesa = create_context({Backend::osmesa});
+    reference = render_with(*osmesa);
+  }
+  Xvfb xvfb;
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+    GTEST_SKIP() << "no X display and no Xvfb: the GLFW back end is not tested";
+  std::unique_ptr<Window> window;
+  try {
+    window = create_window({Backend::glfw, false, 64, 48, "test"});
+  } catch (const RuntimeError& e) {
+    GTEST_SKIP() << "GLFW could not open a window on " << display << ": " << e.what();
+  }
+  std::printf("GLFW: %s\n", window->description().c_str());
+  const auto pixels = render_with(*window);
+  ASSERT_EQ(pixels.size(), reference.size());
+  if (window->description().find("llvmpipe") != std::string::npos) {
+    EXPECT_TRUE(pixels == reference);
+  }
+  window.reset();
+}
+
+TEST(ContextGLTest, GlfwWithoutADisplaySaysWhichBackEndFailedAndWhatElseToUse) {
+  const char* saved = std::getenv("DISPLAY");
+  const std::string keep = saved ? saved : "";
+  unsetenv("DISPLAY");
+  try {
+    create_context({Backend::glfw});
+    FAIL() << "a GLFW context without a display";
+  } catch (const RuntimeError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("GLFW"), std::string::npos) << message;
+    EXPECT_NE(message.find("--gl osmesa or egl"), std::string::npos) << message;
+  }
+  if (!keep.empty()) setenv("DISPLAY", keep.c_str(), 1);
+}
+
+TEST(ContextGLTest, UnknownBackEndIsAUsageError) {
+  EXPECT_THROW(parse_backend("vulkan"), UsageError);
+  EXPECT_EQ(parse_backend("egl"), Backend::egl);
+}
+
+}  // namespace
+}  // namespace percept::render::test
