@@ -10,6 +10,7 @@
 #include "gl_scene_support.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/render/frame_renderer.hpp"
+#include "percept/render/preview.hpp"
 #include "percept/render/window.hpp"
 
 namespace percept::render::test {
@@ -123,6 +124,21 @@ TEST(ContextGLTest, GlfwWindowRendersTheSameImage) {
     EXPECT_TRUE(pixels == reference);
   }
   window.reset();
+}
+
+TEST(ContextGLTest, PreviewPlaysTheSceneInAWindow) {
+  Xvfb xvfb;
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) GTEST_SKIP() << "no X display and no Xvfb: the preview is not tested";
+  auto scene = scene_from(R"({"name": "preview", "resolution": [64, 48], "fps": 25, "duration": 0.4,
+    "loop": true, "camera": {"eye": [0, 0.7, 3], "target": [0, 0.5, 0]},
+    "objects": [{"mesh": {"type": "pitcher"}, "animation": {"keys": [{"time": 0, "rotate": [0, 0, 0]},
+      {"time": 0.4, "rotate": [0, 360, 0]}]}}]})");
+  try {
+    EXPECT_EQ(run_preview(scene, {5}), 5);
+  } catch (const RuntimeError& e) {
+    GTEST_SKIP() << "GLFW could not open a window on " << display << ": " << e.what();
+  }
 }
 
 TEST(ContextGLTest, GlfwWithoutADisplaySaysWhichBackEndFailedAndWhatElseToUse) {

@@ -196,6 +196,16 @@ TEST_F(RenderCliGLTest, StillsAndExtremeResolutions) {
   EXPECT_TRUE(fs::is_regular_file(
       dir_ / "one" / manifest["items"][0]["files"]["image"]["path"].get<std::string>()));
 
+  // 16-bit frames.
+  const auto deep =
+      write("deep.json", R"({"name": "deep", "resolution": [8, 6], "output": {"png_bits": 16},
+    "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]}, "objects": [{"mesh": {"type": "sphere"}}]})");
+  ASSERT_EQ(
+      run_percept({"render", deep.string(), "--out", (dir_ / "deep").string(), "-q"}).exit_code, 0);
+  const auto png = probe(dir_ / "deep/deep/plain.png");
+  EXPECT_EQ(png["pix_fmt"], "rgb48be");
+  EXPECT_EQ(png["width"], 8);
+
   const auto huge = write("huge.json", R"({"name": "huge", "resolution": [8192, 8192],
     "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]}, "objects": [{"mesh": {"type": "sphere"}}],
     "output": {"exr_buffers": ["depth", "normal", "object_id", "object_position", "uv", "diffuse"]}})");
