@@ -1,5 +1,6 @@
 // The three back ends run the same rendering code: OSMesa and EGL (both llvmpipe here) give the
 // same bytes; a hidden GLFW window (under an Xvfb the test starts when there is no display) too.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -62,32 +63,34 @@ TEST(ContextGLTest, EglRendersTheSameBytesAsOsmesa) {
   }
 }
 
-// Starts Xvfb on a free display (it writes the number to a pipe) when none is set.
+// Starts Xvfb on a free display number (no lock file, no socket) when none is set, and waits
+// for its socket.
 class Xvfb {
  public:
   Xvfb() {
     const char* display = std::getenv("DISPLAY");
     if (display && *display) return;
     if (access("/usr/bin/Xvfb", X_OK) != 0) return;
-    int fds[2];
-    if (pipe(fds) != 0) return;
+    int number = 90 + static_cast<int>(getpid() % 400);
+    for (; number < 1000; ++number) {
+      const std::string n = std::to_string(number);
+      if (access(("/tmp/.X" + n + "-lock").c_str(), F_OK) != 0 &&
+          access(("/tmp/.X11-unix/X" + n).c_str(), F_OK) != 0)
+        break;
+    }
+    const std::string name = ":" + std::to_string(number);
     pid_ = fork();
     if (pid_ == 0) {
-      close(fds[0]);
-      const std::string fd = std::to_string(fds[1]);
-      execl("/usr/bin/Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "320x240x24",
-            "-nolisten", "tcp", static_cast<char*>(nullptr));
+      const int null = open("/dev/null", O_WRONLY);
+      dup2(null, 1);
+      dup2(null, 2);
+      execl("/usr/bin/Xvfb", "Xvfb", name.c_str(), "-screen", "0", "320x240x24", "-nolisten", "tcp",
+            static_cast<char*>(nullptr));
       _exit(127);
     }
-    close(fds[1]);
-    char buffer[32] = {};
-    const auto n = read(fds[0], buffer, sizeof buffer - 1);
-    close(fds[0]);
-    if (n > 0) {
-      std::string number(buffer, static_cast<std::size_t>(n));
-      while (!number.empty() && (number.back() == '\n')) number.pop_back();
-      setenv("DISPLAY", (":" + number).c_str(), 1);
-    }
+    const std::string socket = "/tmp/.X11-unix/X" + std::to_string(number);
+    for (int i = 0; i < 100 && access(socket.c_str(), F_OK) != 0; ++i) usleep(50000);
+    if (access(socket.c_str(), F_OK) == 0) setenv("DISPLAY", name.c_str(), 1);
   }
   ~Xvfb() {
     if (pid_ > 0) {
