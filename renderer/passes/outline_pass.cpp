@@ -12,6 +12,8 @@ void OutlinePass::draw(const Outlines& outlines, const GBufferTargets& gbuffer, 
   if (!edges_program_) {
     edges_program_.emplace("outline_edges", shader_source("fullscreen_vert"),
                            shader_source("outline_edges_frag"));
+    tiles_program_.emplace("outline_tiles", shader_source("fullscreen_vert"),
+                           shader_source("outline_tiles_frag"));
     ink_program_.emplace("outline_ink", shader_source("fullscreen_vert"),
                          shader_source("outline_ink_frag"));
     empty_ = gl::make_empty_vertex_array();
@@ -19,6 +21,8 @@ void OutlinePass::draw(const Outlines& outlines, const GBufferTargets& gbuffer, 
   if (w != width_ || h != height_) {
     edges_ = gl::make_texture(GL_R8UI, w, h);
     edges_framebuffer_ = gl::make_framebuffer({edges_.id()}, 0);
+    tiles_ = gl::make_texture(GL_R8UI, (w + 7) / 8, (h + 7) / 8);
+    tiles_framebuffer_ = gl::make_framebuffer({tiles_.id()}, 0);
     width_ = w;
     height_ = h;
   }
@@ -40,13 +44,23 @@ void OutlinePass::draw(const Outlines& outlines, const GBufferTargets& gbuffer, 
   glBindTextureUnit(2, gbuffer.texture(Buffer::object_id));
   glDrawArrays(GL_TRIANGLES, 0, 3);
 
+  glBindFramebuffer(GL_FRAMEBUFFER, tiles_framebuffer_.id());
+  glViewport(0, 0, (w + 7) / 8, (h + 7) / 8);
+  tiles_program_->use();
+  tiles_program_->set("u_edges", 0);
+  glBindTextureUnit(0, edges_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
   glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, w, h);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   ink_program_->use();
   ink_program_->set("u_edges", 0);
+  ink_program_->set("u_tiles", 1);
   ink_program_->set("u_width", static_cast<float>(outlines.width));
   glBindTextureUnit(0, edges_.id());
+  glBindTextureUnit(1, tiles_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDisable(GL_BLEND);
   for (GLuint unit = 0; unit < 3; ++unit) glBindTextureUnit(unit, 0);

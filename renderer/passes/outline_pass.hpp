@@ -17,9 +17,9 @@ class OutlinePass {
   void draw(const Outlines& outlines, const GBufferTargets& gbuffer, GLuint target);
 
  private:
-  std::optional<gl::Program> edges_program_, ink_program_;
-  gl::Texture edges_;
-  gl::Framebuffer edges_framebuffer_;
+  std::optional<gl::Program> edges_program_, tiles_program_, ink_program_;
+  gl::Texture edges_, tiles_;
+  gl::Framebuffer edges_framebuffer_, tiles_framebuffer_;
   gl::VertexArray empty_;
   int width_ = 0, height_ = 0;
 };

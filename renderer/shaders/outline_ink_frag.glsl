@@ -2,6 +2,7 @@
 // Ink of width u_width pixels centred on the boundaries: coverage falls linearly over one pixel
 // at distance u_width / 2 from the nearest boundary segment (antialiased, resolution free).
 uniform usampler2D u_edges;
+uniform usampler2D u_tiles;  // 1 per 8x8 tile holding a boundary
 uniform float u_width;
 layout(location = 0) out vec4 o_color;
 
@@ -11,6 +12,15 @@ void main() {
   vec2 centre = vec2(p) + 0.5;
   int r = int(ceil(u_width * 0.5 + 0.5));
   float nearest = 1e9;
+  // Skip the search when no tile the neighbourhood touches holds a boundary.
+  ivec2 tile_lo = max(p - r, ivec2(0)) / 8, tile_hi = min(p + r, size - 1) / 8;
+  uint near_edges = 0u;
+  for (int ty = tile_lo.y; ty <= tile_hi.y; ++ty)
+    for (int tx = tile_lo.x; tx <= tile_hi.x; ++tx) near_edges |= texelFetch(u_tiles, ivec2(tx, ty), 0).r;
+  if (near_edges == 0u) {
+    o_color = vec4(0.0);
+    return;
+  }
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx) {
       ivec2 q = p + ivec2(dx, dy);
