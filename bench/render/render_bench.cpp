@@ -174,7 +174,10 @@ void encode(benchmark::State& state) {
   double total = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    encode_video(kind, dir / "frame_%04d.png", 25, setup.s.output.video, dir / (kind == VideoKind::webm ? "v.webm" : kind == VideoKind::mp4 ? "v.mp4" : "v.mkv"));
+    encode_video(kind, dir / "frame_%04d.png", 25, setup.s.output.video,
+                 dir / (kind == VideoKind::webm  ? "v.webm"
+                        : kind == VideoKind::mp4 ? "v.mp4"
+                                                 : "v.mkv"));
     total += seconds_since(start);
   }
   std::filesystem::remove_all(dir);
