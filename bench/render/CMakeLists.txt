@@ -2,3 +2,7 @@
 # Fractalization study stimuli (issue #7): gallery classes, fractalization, both sets end to end.
 add_executable(fractalize_bench fractalize_bench.cpp)
 target_link_libraries(fractalize_bench PRIVATE percept_render benchmark::benchmark percept_warnings)
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE percept_render benchmark::benchmark percept_warnings)
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
+target_compile_definitions(render_bench PRIVATE PERCEPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,3 +7,6 @@ target_include_directories(render_patterns_test PRIVATE ${PROJECT_SOURCE_DIR}/re
 percept_add_test(render_fractalize_cli_test LABELS integration
   SOURCES fractalize_cli_test.cpp
   LIBS percept_render OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+percept_add_test(render_scene_unit_test LABELS unit
+  SOURCES scene_unit_test.cpp projection_fixture_test.cpp LIBS percept_render)
+target_include_directories(render_scene_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
