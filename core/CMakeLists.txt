@@ -7,9 +7,10 @@ add_library(percept_core
   src/json_output.cpp
   src/log.cpp
   src/progress.cpp
+  src/sha256.cpp
   ${PERCEPT_VERSION_CPP})
 add_dependencies(percept_core percept_version_stamp)
 target_include_directories(percept_core PUBLIC include)
 target_link_libraries(percept_core
   PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE percept_warnings)
+  PRIVATE OpenSSL::Crypto percept_warnings)

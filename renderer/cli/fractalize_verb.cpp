@@ -12,7 +12,7 @@
 #include "percept/render/patterns/fractalize.hpp"
 #include "percept/render/patterns/gallery.hpp"
 #include "percept/render/patterns/image_io.hpp"
-#include "percept/render/patterns/sha256.hpp"
+#include "percept/core/sha256.hpp"
 #include "percept/render/patterns/study.hpp"
 #include "percept/render/patterns/tileability.hpp"
 #include "verbs.hpp"
@@ -71,7 +71,7 @@ void run_gallery(const GalleryArgs& a) {
       files.push_back({{"set", sets[s].first},
                        {"class", pt::class_name(medium)},
                        {"path", file.string()},
-                       {"sha256", pt::sha256_file(file)}});
+                       {"sha256", sha256_file(file)}});
       images[s].push_back(std::move(image));
       progress.tick();
     }
@@ -144,7 +144,7 @@ void run_apply(const ApplyArgs& a) {
                  {"std_in", in.stddev},
                  {"std_out", outm.stddev},
                  {"clipped_pixels", clipped},
-                 {"sha256", pt::sha256_file(a.output)}});
+                 {"sha256", sha256_file(a.output)}});
   cli::print_result(result, "wrote " + a.output + " (mean " + fixed(in.mean) + " -> " +
                                 fixed(outm.mean) + ", std " + fixed(in.stddev) + " -> " +
                                 fixed(outm.stddev) + ")");

@@ -1,3 +1,3 @@
 # Output: PNG/EXR through OpenImageIO, video through ffmpeg, SHA-256, the manifest.
-target_sources(percept_render PRIVATE image_io.cpp process.cpp video.cpp sha256.cpp manifest.cpp)
-target_link_libraries(percept_render PRIVATE OpenImageIO::OpenImageIO OpenSSL::Crypto)
+target_sources(percept_render PRIVATE image_io.cpp process.cpp video.cpp manifest.cpp)
+target_link_libraries(percept_render PRIVATE OpenImageIO::OpenImageIO)

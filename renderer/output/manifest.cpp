@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "output/sha256.hpp"
+#include "percept/core/sha256.hpp"
 #include "percept/core/errors.hpp"
 
 namespace percept::render {

@@ -7,7 +7,6 @@ target_sources(percept_render PRIVATE
   poisson_disk.cpp
   fractalize.cpp
   image_io.cpp
-  sha256.cpp
   tileability.cpp
   contact_sheet.cpp
   study.cpp
@@ -24,4 +23,4 @@ target_sources(percept_render PRIVATE
   media/noise.cpp
   media/grid.cpp)
 target_include_directories(percept_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(percept_render PRIVATE OpenImageIO::OpenImageIO OpenSSL::Crypto Threads::Threads)
+target_link_libraries(percept_render PRIVATE OpenImageIO::OpenImageIO Threads::Threads)

@@ -15,7 +15,7 @@
 #include "percept/render/patterns/contact_sheet.hpp"
 #include "percept/render/patterns/image_io.hpp"
 #include "percept/render/patterns/random.hpp"
-#include "percept/render/patterns/sha256.hpp"
+#include "percept/core/sha256.hpp"
 
 namespace percept::render::patterns {
 namespace fs = std::filesystem;

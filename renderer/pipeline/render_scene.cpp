@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "output/manifest.hpp"
-#include "output/sha256.hpp"
+#include "percept/core/sha256.hpp"
 #include "output/video.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/core/log.hpp"

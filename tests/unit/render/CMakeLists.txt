@@ -1,7 +1,6 @@
 # Unit tests of the render part (percept_add_test ... LABELS unit).
 percept_add_test(render_patterns_test LABELS unit
   SOURCES gabor_noise_test.cpp fractalize_test.cpp gallery_test.cpp poisson_disk_test.cpp
-          sha256_test.cpp
   LIBS percept_render)
 target_include_directories(render_patterns_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/include)
 percept_add_test(render_fractalize_cli_test LABELS integration

@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include "output/sha256.hpp"
 #include "percept/core/config.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/render/animation.hpp"
@@ -266,11 +265,6 @@ TEST(FrameListTest, ParsesListsAndRanges) {
   EXPECT_THROW(parse_frame_list("5-3", 10), UsageError);
   EXPECT_THROW(parse_frame_list("a", 10), UsageError);
   EXPECT_THROW(parse_frame_list("", 10), UsageError);
-}
-
-TEST(Sha256Test, KnownVectors) {
-  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
 }
 
 }  // namespace

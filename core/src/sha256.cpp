@@ -1,4 +1,4 @@
-#include "percept/render/patterns/sha256.hpp"
+#include "percept/core/sha256.hpp"
 
 #include <openssl/evp.h>
 
@@ -8,7 +8,7 @@
 
 #include "percept/core/errors.hpp"
 
-namespace percept::render::patterns {
+namespace percept {
 namespace {
 
 struct DigestDeleter {
@@ -59,4 +59,4 @@ std::string sha256_file(const std::filesystem::path& file) {
   return finish(ctx);
 }
 
-}  // namespace percept::render::patterns
+}  // namespace percept

@@ -4,10 +4,10 @@
 #include <string>
 #include <string_view>
 
-namespace percept::render::patterns {
+namespace percept {
 
 std::string sha256_hex(std::string_view bytes);
 // Throws percept::RuntimeError naming the file when it cannot be read.
 std::string sha256_file(const std::filesystem::path& file);
 
-}  // namespace percept::render::patterns
+}  // namespace percept

@@ -4,9 +4,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "percept/render/patterns/sha256.hpp"
+#include "percept/core/sha256.hpp"
 
-namespace pt = percept::render::patterns;
+namespace pt = percept;
 
 TEST(Sha256, FipsVectors) {
   EXPECT_EQ(pt::sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
