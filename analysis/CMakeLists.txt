@@ -1,4 +1,8 @@
-# libpercept_analysis: Analysis (ranking statistics and report).
-add_library(percept_analysis cli/register.cpp)
+# libpercept_analysis: ranking statistics (chapters 10-11), the `stats` and `analyze` verbs.
+add_library(percept_analysis
+  src/tail.cpp
+  src/ranking.cpp
+  src/kendall.cpp
+  cli/register.cpp)
 target_include_directories(percept_analysis PUBLIC include)
-target_link_libraries(percept_analysis PUBLIC percept_core PRIVATE percept_warnings)
+target_link_libraries(percept_analysis PUBLIC percept_core PRIVATE percept_warnings Boost::headers)
