@@ -1,11 +1,12 @@
 #include "percept/core/cli.hpp"
 #include "percept/server/commands.hpp"
+#include "server_commands.hpp"
 
 namespace percept::server {
 
 void register_commands(CLI::App& app) {
-  cli::add_unbuilt_verb(app, "serve", "Serve a ranking study over HTTP (SQLite storage)", 8);
-  cli::add_unbuilt_verb(app, "export", "Export the responses of a study database", 8);
+  add_serve_command(app);
+  add_export_command(app);
 }
 
 }  // namespace percept::server

@@ -1,0 +1,21 @@
+#pragma once
+// The responses export (docs/formats.md "Responses export"): JSON Lines, one object per
+// participant, or CSV, one row per (participant, trial, item). Streamed: one participant is in
+// memory at a time.
+#include <ostream>
+#include <string>
+
+namespace percept::server {
+
+class Database;
+
+enum class ExportFormat { json, csv };
+
+// Writes every participant of `db`; returns how many were written.
+std::size_t export_responses(Database& db, ExportFormat format, std::ostream& out);
+
+// A CSV cell: quoted when needed, and prefixed with ' when it starts like a spreadsheet formula
+// (= + - @, tab, carriage return), so that opening the file cannot run anything.
+std::string csv_cell(const std::string& value);
+
+}  // namespace percept::server

@@ -1,0 +1,80 @@
+#pragma once
+// A study: its definition (study.json, docs/formats.md "Study definition") and the stimuli of
+// its manifest (manifest.json), loaded once at start and read-only afterwards.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace percept::server {
+
+// Text in several languages: language code → text.
+using LocalText = std::map<std::string, std::string>;
+
+enum class TaskType { column_ranking, row_ranking, criteria_form, questionnaire };
+std::string to_string(TaskType type);
+
+struct StimulusFile {
+  std::string path;  // relative to the study folder
+  std::string sha256;
+};
+
+struct Stimulus {
+  std::string id, label, group, kind;  // kind: still, video, pair
+  nlohmann::json attributes = nlohmann::json::object();
+  std::map<std::string, StimulusFile> files;  // role → file
+};
+
+struct Question {
+  std::string id;
+  std::string kind;  // choice, text
+  LocalText label;
+  std::vector<std::string> options;  // choice
+  bool required = false;
+};
+
+struct Task {
+  std::string id;
+  TaskType type = TaskType::column_ranking;
+  std::string criterion;  // ranking tasks: what is ranked ("distortion", "flatness", ...)
+  LocalText prompt;
+  std::vector<std::string> items;  // ranking tasks; criteria_form: the items of criteria_for
+  int max_per_column = 1;          // column_ranking: at most this many tied items per column
+  bool shuffle = true;             // ranking tasks: items start in a per-participant random order
+  std::string criteria_for;        // criteria_form: the ranking task whose items it asks about
+  std::vector<std::string> criteria;  // criteria_form: the check boxes
+  std::vector<Question> questions;    // questionnaire
+
+  bool is_ranking() const {
+    return type == TaskType::column_ranking || type == TaskType::row_ranking;
+  }
+};
+
+struct Condition {
+  std::string id;
+  std::vector<std::string> tasks;  // task ids in the order shown
+};
+
+struct Study {
+  std::string id;
+  std::filesystem::path dir;
+  std::vector<std::string> languages;
+  std::vector<Condition> conditions;
+  std::vector<Task> tasks;
+  std::map<std::string, Stimulus> stimuli;
+  std::map<std::string, LocalText> texts;  // title, consent, instructions, thanks, ...
+  std::string completion_code;
+  std::string completion_redirect;              // may be empty
+  std::vector<std::string> recruitment_params;  // URL parameters recorded at session start
+
+  const Task& task(const std::string& id) const;  // throws std::out_of_range
+  const Task* find_task(const std::string& id) const;
+};
+
+// Reads STUDY_DIR/study.json and the manifest it names; throws ConfigError naming the file,
+// line, column and JSON path of the first problem (unknown item ids, missing files, ...).
+Study load_study(const std::filesystem::path& dir);
+
+}  // namespace percept::server

@@ -1,0 +1,42 @@
+#pragma once
+// Validation of the answers participants submit: each is checked against its task before it is
+// stored, and refused with a sentence that says what is wrong.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "percept/server/study.hpp"
+
+namespace percept::server {
+
+// A refused request: the HTTP status (400, 409, 422, ...), a machine code and one sentence.
+struct RequestError : std::runtime_error {
+  RequestError(int status, std::string code, const std::string& message)
+      : std::runtime_error(message), status(status), code(std::move(code)) {}
+  int status;
+  std::string code;
+};
+
+// POST /api/answer, once parsed and checked for shape.
+struct AnswerRequest {
+  std::string trial_id;  // client-generated, makes retries idempotent
+  int position = 0;      // 1-based place of the task in the participant's sequence
+  std::string task;
+  double client_duration_ms = 0;
+  nlohmann::json payload;  // {"ranking": ...} | {"criteria": ...} | {"answers": ...}
+};
+
+// Parses the body of an answer (throws RequestError 400 on malformed JSON or wrong types).
+AnswerRequest parse_answer_request(std::string_view body);
+
+// Checks the payload against the task; returns the canonical value to store (a ranking as an
+// array of groups, a criteria map or a questionnaire map). Throws RequestError 422.
+nlohmann::json validate_payload(const Task& task, const nlohmann::json& payload,
+                                const std::vector<std::string>& items_shown);
+
+// Limits on free text, so that one participant cannot fill the database.
+inline constexpr std::size_t max_free_text = 4000;
+
+}  // namespace percept::server

@@ -1,0 +1,42 @@
+#pragma once
+// The study application behind the HTTP server: routes, the participant API, the admin API and
+// the static folders (web pages, stimuli).
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include "../http/message.hpp"
+#include "percept/server/storage.hpp"
+#include "percept/server/study.hpp"
+
+namespace percept::server {
+
+class App {
+ public:
+  App(const Study& study, Database& db, const std::filesystem::path& web_root,
+      std::string admin_secret_hash);
+  http::Response handle(const http::Request& req);
+
+ private:
+  http::Response route(const http::Request& req, const std::string& path);
+  http::Response create_session(const http::Request& req);
+  http::Response get_state(const http::Request& req);
+  http::Response post_answer(const http::Request& req);
+  http::Response admin_summary(const http::Request& req);
+  http::Response admin_export(const http::Request& req, const std::string& format);
+  http::Response static_file(const http::Request& req, const std::filesystem::path& root,
+                             const std::string& relative, const std::string& cache);
+
+  Participant participant_of(const http::Request& req);  // from "Authorization: Bearer"
+  void require_admin(const http::Request& req);
+  nlohmann::json state_json(const Participant& p);
+  nlohmann::json task_json(const Task& task, const Participant& p, int position);
+
+  const Study& study_;
+  Database& db_;
+  std::filesystem::path web_root_, study_root_;
+  std::string admin_hash_;
+  std::set<std::string> stimulus_paths_;  // the only files /stimuli/ serves
+};
+
+}  // namespace percept::server

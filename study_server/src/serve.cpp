@@ -1,0 +1,62 @@
+#include "percept/server/serve.hpp"
+
+#include <fstream>
+#include <iostream>
+
+#include "admin/crypto.hpp"
+#include "api/app.hpp"
+#include "http/http_server.hpp"
+#include "percept/core/errors.hpp"
+#include "percept/core/log.hpp"
+#include "percept/server/storage.hpp"
+#include "percept/server/study.hpp"
+
+namespace percept::server {
+namespace fs = std::filesystem;
+
+fs::path default_web_dir() {
+  if (const char* env = std::getenv("PERCEPT_WEB_DIR")) return env;
+  return PERCEPT_DEFAULT_WEB_DIR;
+}
+
+namespace {
+
+// The admin secret is made at the first start, shown once and stored only as its SHA-256.
+std::string admin_secret_hash(Database& db) {
+  if (auto hash = db.meta("admin_secret_sha256")) return *hash;
+  const std::string secret = crypto::random_hex(24);
+  const std::string hash = crypto::sha256_hex(secret);
+  db.set_meta("admin_secret_sha256", hash);
+  std::cout << "admin secret (shown once, stored hashed): " << secret << std::endl;
+  return hash;
+}
+
+}  // namespace
+
+void serve(const ServeOptions& options, const std::function<void(unsigned short)>& on_listening) {
+  const Study study = load_study(options.study_dir);
+  const fs::path web = options.web_dir.empty() ? default_web_dir() : options.web_dir;
+  if (!fs::exists(web / "index.html"))
+    throw RuntimeError("no participant pages in " + web.string() + " (index.html is missing)");
+  Database db(options.db);
+  const std::string admin_hash = admin_secret_hash(db);
+  App app(study, db, web, admin_hash);
+
+  http::ServerLimits limits;
+  limits.threads = options.threads;
+  limits.max_connections = options.max_connections;
+  limits.body_limit = options.body_limit;
+  limits.read_timeout = options.read_timeout;
+  http::HttpServer server(options.bind, options.port, limits,
+                          [&app](const http::Request& req) { return app.handle(req); });
+  if (!options.port_file.empty()) {
+    const fs::path tmp = options.port_file.string() + ".tmp";
+    std::ofstream(tmp) << server.port() << '\n';
+    fs::rename(tmp, options.port_file);  // atomic: a reader sees the whole number or nothing
+  }
+  if (on_listening) on_listening(server.port());
+  server.run();
+  log::info("stopped; the database is closed cleanly");
+}
+
+}  // namespace percept::server

@@ -1,0 +1,192 @@
+#include "percept/server/study.hpp"
+
+#include <set>
+#include <stdexcept>
+
+#include "percept/core/config.hpp"
+#include "percept/core/errors.hpp"
+
+namespace percept::server {
+namespace fs = std::filesystem;
+
+std::string to_string(TaskType type) {
+  switch (type) {
+    case TaskType::column_ranking:
+      return "column_ranking";
+    case TaskType::row_ranking:
+      return "row_ranking";
+    case TaskType::criteria_form:
+      return "criteria_form";
+    case TaskType::questionnaire:
+      return "questionnaire";
+  }
+  return "?";
+}
+
+const Task* Study::find_task(const std::string& id) const {
+  for (const auto& t : tasks)
+    if (t.id == id) return &t;
+  return nullptr;
+}
+
+const Task& Study::task(const std::string& id) const {
+  if (const Task* t = find_task(id)) return *t;
+  throw std::out_of_range("no task '" + id + "'");
+}
+
+namespace {
+
+// {"en": "...", "fr": "..."}: every language of the study must be there.
+LocalText read_text(config::Node node, const std::vector<std::string>& languages) {
+  LocalText text;
+  for (const auto& lang : languages) text[lang] = node.string(lang);
+  node.finish();
+  return text;
+}
+
+std::vector<std::string> read_strings(config::Node parent, std::string_view key) {
+  std::vector<std::string> out;
+  for (auto n : parent.array(key)) out.push_back(n.as_string());
+  return out;
+}
+
+void read_manifest(Study& study, const fs::path& file) {
+  auto doc = config::Document::load_file(file);
+  auto root = doc.root();
+  if (root.string("format") != "percept-manifest/1")
+    root.fail_at("format", "expected \"percept-manifest/1\"");
+  root.string("study_id");
+  root.string("config_hash", "");
+  root.string("percept_version", "");
+  for (auto item : root.array("items")) {
+    Stimulus s;
+    s.id = item.string("id");
+    s.label = item.string("label", s.id);
+    s.group = item.string("group", "");
+    s.kind = item.one_of("kind", {"still", "video", "pair"});
+    if (auto attrs = item.optional("attributes")) {
+      s.attributes = attrs->json();  // free-form: readers ignore what they do not know
+    }
+    auto files = item.object("files");
+    for (auto it = files.json().begin(); it != files.json().end(); ++it) {
+      auto f = files.object(it.key());
+      StimulusFile sf;
+      sf.path = f.string("path");
+      sf.sha256 = f.string("sha256", "");
+      f.integer("count", 0);
+      f.string("pattern", "");
+      f.finish();
+      const fs::path p = fs::path(sf.path);
+      if (p.is_absolute() || sf.path.find("..") != std::string::npos)
+        f.fail_at("path", "must be a relative path inside the study folder");
+      if (!fs::exists(study.dir / p)) f.fail_at("path", "file not found: " + sf.path);
+      s.files[it.key()] = sf;
+    }
+    files.finish();
+    const char* needed = s.kind == "still" ? "image" : s.kind == "video" ? "mp4" : "pair";
+    if (!s.files.count(needed) && !(s.kind == "video" && s.files.count("webm")))
+      item.fail_at("files", std::string("a ") + s.kind + " needs a '" + needed + "' file");
+    item.finish();
+    if (!study.stimuli.emplace(s.id, s).second) item.fail_at("id", "duplicate item id");
+  }
+  root.finish();
+}
+
+Question read_question(config::Node q, const std::vector<std::string>& languages) {
+  Question out;
+  out.id = q.string("id");
+  out.kind = q.one_of("kind", {"choice", "text"});
+  out.label = read_text(q.object("label"), languages);
+  if (out.kind == "choice") out.options = read_strings(q, "options");
+  out.required = q.boolean("required", false);
+  q.finish();
+  return out;
+}
+
+}  // namespace
+
+Study load_study(const fs::path& dir) {
+  Study study;
+  study.dir = dir;
+  const fs::path file = dir / "study.json";
+  if (!fs::exists(file)) throw RuntimeError("no study.json in " + dir.string());
+  auto doc = config::Document::load_file(file);
+  auto root = doc.root();
+  if (root.string("format") != "percept-study/1")
+    root.fail_at("format", "expected \"percept-study/1\"");
+  study.id = root.string("id");
+  study.languages = read_strings(root, "languages");
+  if (study.languages.empty()) root.fail_at("languages", "needs at least one language");
+  read_manifest(study, dir / root.string("manifest", "manifest.json"));
+
+  auto texts = root.object("texts");
+  for (auto it = texts.json().begin(); it != texts.json().end(); ++it)
+    study.texts[it.key()] = read_text(texts.object(it.key()), study.languages);
+  texts.finish();
+  for (const char* needed : {"title", "consent", "instructions", "thanks"})
+    if (!study.texts.count(needed)) texts.fail(std::string("missing text '") + needed + "'");
+
+  std::set<std::string> task_ids;
+  for (auto t : root.array("tasks")) {
+    Task task;
+    task.id = t.string("id");
+    const std::string type =
+        t.one_of("type", {"column_ranking", "row_ranking", "criteria_form", "questionnaire"});
+    task.prompt = read_text(t.object("prompt"), study.languages);
+    if (type == "column_ranking" || type == "row_ranking") {
+      task.type = type == "column_ranking" ? TaskType::column_ranking : TaskType::row_ranking;
+      task.criterion = t.string("criterion");
+      task.items = read_strings(t, "items");
+      task.shuffle = t.boolean("shuffle", true);
+      if (task.type == TaskType::column_ranking)
+        task.max_per_column = static_cast<int>(t.integer("max_per_column", 3));
+      if (task.max_per_column < 1) t.fail_at("max_per_column", "must be at least 1");
+      if (task.items.size() < 2) t.fail_at("items", "a ranking needs at least two items");
+      std::set<std::string> seen;
+      for (const auto& id : task.items) {
+        if (!study.stimuli.count(id)) t.fail_at("items", "unknown item '" + id + "'");
+        if (!seen.insert(id).second) t.fail_at("items", "item '" + id + "' appears twice");
+      }
+    } else if (type == "criteria_form") {
+      task.type = TaskType::criteria_form;
+      task.criteria_for = t.string("criteria_for");
+      task.criteria = read_strings(t, "criteria");
+      const Task* ranked = study.find_task(task.criteria_for);
+      if (!ranked || !ranked->is_ranking())
+        t.fail_at("criteria_for", "must name a ranking task defined before it");
+      task.items = ranked->items;
+    } else {
+      task.type = TaskType::questionnaire;
+      for (auto q : t.array("questions"))
+        task.questions.push_back(read_question(q, study.languages));
+    }
+    t.finish();
+    if (!task_ids.insert(task.id).second) t.fail_at("id", "duplicate task id");
+    study.tasks.push_back(task);
+  }
+
+  for (auto c : root.array("conditions")) {
+    Condition cond;
+    cond.id = c.string("id");
+    cond.tasks = read_strings(c, "tasks");
+    for (const auto& id : cond.tasks)
+      if (!task_ids.count(id)) c.fail_at("tasks", "unknown task '" + id + "'");
+    if (cond.tasks.empty()) c.fail_at("tasks", "a condition needs at least one task");
+    c.finish();
+    study.conditions.push_back(cond);
+  }
+  if (study.conditions.empty()) root.fail_at("conditions", "needs at least one condition");
+
+  auto completion = root.object("completion");
+  study.completion_code = completion.string("code");
+  study.completion_redirect = completion.string("redirect", "");
+  completion.finish();
+  if (root.has("recruitment_params"))
+    study.recruitment_params = read_strings(root, "recruitment_params");
+  else
+    study.recruitment_params = {"PROLIFIC_PID", "STUDY_ID", "SESSION_ID"};
+  root.finish();
+  return study;
+}
+
+}  // namespace percept::server
