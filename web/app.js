@@ -30,8 +30,11 @@ const queue = {
   flushing: null, delay: 1000, waiters: [],
   // Sends the queue in order; resolves when it is empty.
   flush() {
-    if (this.flushing) return this.flushing;
-    this.flushing = (async () => {
+    if (!this.flushing) this.flushing = this.run().finally(() => { this.flushing = null; });
+    return this.flushing;
+  },
+  async run() {
+    {
       for (;;) {
         const q = this.load();
         showSaveStatus(q.length);
@@ -53,9 +56,7 @@ const queue = {
           this.delay = Math.min(this.delay * 2, 15000);
         }
       }
-      this.flushing = null;
-    })();
-    return this.flushing;
+    }
   },
 };
 window.addEventListener("online", () => queue.flush());
