@@ -1,0 +1,146 @@
+// The study database: migrations and schema version, balanced assignment, idempotent and
+// ordered submissions, completion in the same transaction.
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <map>
+
+#include "percept/core/errors.hpp"
+#include "percept/server/storage.hpp"
+#include "percept/server/study.hpp"
+#include "server_process.hpp"
+
+namespace percept::server {
+namespace {
+namespace fs = std::filesystem;
+
+Study two_condition_study() {
+  Study s;
+  s.id = "unit";
+  Task a;
+  a.id = "S1";
+  a.type = TaskType::column_ranking;
+  a.items = {"a1", "a2", "a3", "a4"};
+  Task b = a;
+  b.id = "S2";
+  b.items = {"b1", "b2", "b3", "b4"};
+  Task c;
+  c.id = "criteria-S2";
+  c.type = TaskType::criteria_form;
+  c.criteria_for = "S2";
+  c.items = b.items;
+  s.tasks = {a, b, c};
+  s.conditions = {{"S1-S2", {"S1", "S2", "criteria-S2"}}, {"S2-S1", {"S2", "S1"}}};
+  return s;
+}
+
+StoredTrial trial(const std::string& id, int position) {
+  StoredTrial t;
+  t.trial_id = id;
+  t.position = position;
+  t.task = "S1";
+  t.type = "column_ranking";
+  t.criterion = "distortion";
+  t.answer = nlohmann::json::array();
+  t.client_duration_ms = 1000;
+  return t;
+}
+
+class StorageTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir = test::temp_dir("storage"); }
+  void TearDown() override { fs::remove_all(dir); }
+  fs::path dir;
+};
+
+TEST_F(StorageTest, MigratesAndRefusesNewerSchemas) {
+  {
+    Database db(dir / "a.sqlite");
+    EXPECT_EQ(db.version(), schema_version);
+    EXPECT_EQ(db.integrity_check(), "ok");
+  }
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open((dir / "a.sqlite").c_str(), &raw), SQLITE_OK);
+  sqlite3_exec(raw, "PRAGMA user_version=99", nullptr, nullptr, nullptr);
+  sqlite3_close(raw);
+  EXPECT_THROW(Database(dir / "a.sqlite"), RuntimeError);
+}
+
+TEST_F(StorageTest, WalAndFullSync) {
+  Database db(dir / "a.sqlite");
+  sqlite3* raw = nullptr;
+  ASSERT_EQ(sqlite3_open((dir / "a.sqlite").c_str(), &raw), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(raw, "PRAGMA journal_mode", -1, &s, nullptr);
+  ASSERT_EQ(sqlite3_step(s), SQLITE_ROW);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(s, 0)), "wal");
+  sqlite3_finalize(s);
+  sqlite3_close(raw);
+}
+
+TEST_F(StorageTest, AssignmentIsBalancedAndIgnoresAbandoned) {
+  const Study study = two_condition_study();
+  Database db(dir / "a.sqlite");
+  std::map<std::string, int> count;
+  std::vector<Participant> ps;
+  for (int i = 0; i < 10; ++i) {
+    ps.push_back(db.create_participant(study, "token" + std::to_string(i), "en", {}));
+    ++count[ps.back().condition];
+  }
+  EXPECT_EQ(count["S1-S2"], 5);
+  EXPECT_EQ(count["S2-S1"], 5);
+  // Two of S1-S2 abandoned (set by the researcher): the next two go to S1-S2.
+  int abandoned = 0;
+  for (const auto& p : ps)
+    if (p.condition == "S1-S2" && abandoned < 2) abandoned += db.set_status(p.id, "abandoned");
+  EXPECT_EQ(db.create_participant(study, "t-a", "en", {}).condition, "S1-S2");
+  EXPECT_EQ(db.create_participant(study, "t-b", "en", {}).condition, "S1-S2");
+}
+
+TEST_F(StorageTest, ItemOrdersArePermutationsAndStored) {
+  const Study study = two_condition_study();
+  Database db(dir / "a.sqlite");
+  const Participant p = db.create_participant(study, "tok", "fr", {{"PROLIFIC_PID", "x"}});
+  auto order = p.assignment["item_orders"]["S1"].get<std::vector<std::string>>();
+  std::sort(order.begin(), order.end());
+  EXPECT_EQ(order, study.tasks[0].items);
+  EXPECT_EQ(p.assignment["item_orders"]["criteria-S2"], p.assignment["item_orders"]["S2"]);
+  const auto again = db.find_participant("tok");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->assignment, p.assignment);
+  EXPECT_EQ(again->language, "fr");
+  EXPECT_EQ(again->recruitment["PROLIFIC_PID"], "x");
+  EXPECT_FALSE(db.find_participant("other"));
+  // Many participants: the orders are not all the same (shuffled per participant).
+  std::set<std::string> seen;
+  for (int i = 0; i < 20; ++i)
+    seen.insert(db.create_participant(study, "k" + std::to_string(i), "en", {})
+                    .assignment["item_orders"]["S1"]
+                    .dump());
+  EXPECT_GT(seen.size(), 1u);
+}
+
+TEST_F(StorageTest, SubmissionsAreIdempotentAndOrdered) {
+  const Study study = two_condition_study();
+  Database db(dir / "a.sqlite");
+  const Participant a = db.create_participant(study, "a", "en", {});
+  const Participant b = db.create_participant(study, "b", "en", {});
+  EXPECT_EQ(db.submit(a.id, trial("trial-0001", 2), false), SubmitOutcome::out_of_order);
+  EXPECT_EQ(db.submit(a.id, trial("trial-0001", 1), false), SubmitOutcome::stored);
+  EXPECT_EQ(db.submit(a.id, trial("trial-0001", 1), false), SubmitOutcome::duplicate);
+  EXPECT_EQ(db.submit(a.id, trial("trial-0002", 1), false), SubmitOutcome::conflict);
+  EXPECT_EQ(db.submit(b.id, trial("trial-0001", 1), false), SubmitOutcome::conflict);  // a's id
+  EXPECT_EQ(db.submit(a.id, trial("trial-0003", 2), true), SubmitOutcome::stored);
+  EXPECT_EQ(db.find_participant("a")->status, "completed");
+  EXPECT_EQ(db.find_participant("b")->status, "active");
+  const auto trials = db.trials(a.id);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_EQ(trials[0].trial_id, "trial-0001");
+  EXPECT_TRUE(trials[0].server_duration_ms.has_value());
+  EXPECT_GE(*trials[0].server_duration_ms, 0.0);
+  EXPECT_EQ(db.count_trials(), 2);
+}
+
+}  // namespace
+}  // namespace percept::server

@@ -1,0 +1,44 @@
+#pragma once
+// A simulated participant for the integration tests: starts a session and answers its tasks
+// with valid answers built from the state the server sends.
+#include <nlohmann/json.hpp>
+
+#include "server_process.hpp"
+
+namespace percept::test {
+
+inline nlohmann::json valid_answer(const nlohmann::json& task, const std::string& trial_id) {
+  nlohmann::json a = {{"trial_id", trial_id},
+                      {"position", task["position"]},
+                      {"task", task["id"]},
+                      {"client_duration_ms", 1234.5}};
+  const std::string type = task["type"];
+  if (type == "column_ranking" || type == "row_ranking") {
+    nlohmann::json ranking = nlohmann::json::array();
+    for (const auto& item : task["items"]) ranking.push_back({item["id"]});
+    a["ranking"] = ranking;
+  } else if (type == "criteria_form") {
+    nlohmann::json c = nlohmann::json::object();
+    for (const auto& item : task["items"]) c[item["id"].get<std::string>()] = {{"contrast", true}};
+    a["criteria"] = c;
+  } else {
+    a["answers"] = {{"confidence", "high"}};
+  }
+  return a;
+}
+
+struct Session {
+  std::string token;
+  nlohmann::json state;
+  std::map<std::string, std::string> auth() const { return {{"Authorization", "Bearer " + token}}; }
+};
+
+inline Session start_session(unsigned short port,
+                             const nlohmann::json& body = {{"language", "en"}}) {
+  const Reply r = request(port, "POST", "/api/session", body.dump());
+  if (r.status != 201) throw std::runtime_error("session refused: " + r.body);
+  const auto j = nlohmann::json::parse(r.body);
+  return {j["token"], j["state"]};
+}
+
+}  // namespace percept::test

@@ -1,0 +1,151 @@
+// Answer validation against the task: each item exactly once, ties only where allowed and at
+// most k per column, strict orders for row rankings, well-formed criteria and questionnaires.
+#include <gtest/gtest.h>
+
+#include "percept/server/validation.hpp"
+
+namespace percept::server {
+namespace {
+
+Task column_task() {
+  Task t;
+  t.id = "S1";
+  t.type = TaskType::column_ranking;
+  t.max_per_column = 3;
+  t.items = {"a", "b", "c", "d", "e"};
+  return t;
+}
+
+int status_of(const Task& task, const nlohmann::json& payload) {
+  try {
+    validate_payload(task, payload, task.items);
+    return 200;
+  } catch (const RequestError& e) {
+    return e.status;
+  }
+}
+
+TEST(Validation, ColumnRankingAcceptsTiesUpToK) {
+  const Task t = column_task();
+  const auto out = validate_payload(t, {{"ranking", {{"c", "a", "b"}, {"e"}, {"d"}}}}, t.items);
+  EXPECT_EQ(out, nlohmann::json({{"c", "a", "b"}, {"e"}, {"d"}}));
+  EXPECT_EQ(status_of(t, {{"ranking", {{"a", "b", "c", "d"}, {"e"}}}}), 422);  // four tied
+}
+
+TEST(Validation, EveryItemExactlyOnce) {
+  const Task t = column_task();
+  EXPECT_EQ(status_of(t, {{"ranking", {{"a"}, {"b"}, {"c"}, {"d"}}}}), 422);  // missing e
+  EXPECT_EQ(status_of(t, {{"ranking", {{"a"}, {"b"}, {"c"}, {"d"}, {"e"}, {"a"}}}}), 422);  // twice
+  EXPECT_EQ(status_of(t, {{"ranking", {{"a"}, {"b"}, {"c"}, {"d"}, {"zz"}}}}), 422);  // unknown
+  EXPECT_EQ(status_of(t, {{"ranking", {{"a"}, {}, {"b", "c", "d", "e"}}}}), 422);     // empty group
+  EXPECT_EQ(status_of(t, {{"ranking", {{"a"}, {"b"}, {"c"}, {"d"}, {5}}}}), 422);     // wrong type
+  EXPECT_EQ(status_of(t, {{"ranking", "a,b,c"}}), 422);
+  EXPECT_EQ(status_of(t, {{"criteria", nlohmann::json::object()}}), 422);  // wrong payload kind
+}
+
+TEST(Validation, RowRankingIsStrict) {
+  Task t = column_task();
+  t.type = TaskType::row_ranking;
+  EXPECT_EQ(status_of(t, {{"ranking", {{"e"}, {"d"}, {"c"}, {"b"}, {"a"}}}}), 200);
+  EXPECT_EQ(status_of(t, {{"ranking", {{"e", "d"}, {"c"}, {"b"}, {"a"}}}}), 422);
+}
+
+TEST(Validation, ItemsAreThoseShownToThisParticipant) {
+  const Task t = column_task();
+  EXPECT_THROW(validate_payload(t, {{"ranking", {{"a"}, {"b"}}}}, {"x", "y"}), RequestError);
+  EXPECT_NO_THROW(validate_payload(t, {{"ranking", {{"y"}, {"x"}}}}, {"x", "y"}));
+}
+
+TEST(Validation, CriteriaForm) {
+  Task t;
+  t.type = TaskType::criteria_form;
+  t.items = {"a", "b"};
+  t.criteria = {"contrast", "sharpness", "scale"};
+  const auto out = validate_payload(
+      t,
+      {{"criteria",
+        {{"a", {{"contrast", true}, {"text", "density"}}}, {"b", nlohmann::json::object()}}}},
+      t.items);
+  EXPECT_EQ(out["a"],
+            nlohmann::json(
+                {{"contrast", true}, {"sharpness", false}, {"scale", false}, {"text", "density"}}));
+  EXPECT_EQ(out["b"]["text"], "");
+  EXPECT_EQ(status_of(t, {{"criteria", {{"a", nlohmann::json::object()}}}}), 422);  // b missing
+  EXPECT_EQ(
+      status_of(t, {{"criteria", {{"a", {{"contrast", "yes"}}}, {"b", nlohmann::json::object()}}}}),
+      422);
+  EXPECT_EQ(
+      status_of(t, {{"criteria", {{"a", {{"colour", true}}}, {"b", nlohmann::json::object()}}}}),
+      422);
+  EXPECT_EQ(status_of(t, {{"criteria",
+                           {{"a", {{"text", std::string(max_free_text + 1, 'x')}}},
+                            {"b", nlohmann::json::object()}}}}),
+            422);
+}
+
+TEST(Validation, Questionnaire) {
+  Task t;
+  t.type = TaskType::questionnaire;
+  t.questions = {{"confidence", "choice", {}, {"low", "high"}, true},
+                 {"comments", "text", {}, {}, false}};
+  EXPECT_EQ(status_of(t, {{"answers", {{"confidence", "high"}}}}), 200);
+  EXPECT_EQ(status_of(t, {{"answers", {{"comments", "fine"}}}}), 422);     // required
+  EXPECT_EQ(status_of(t, {{"answers", {{"confidence", "maybe"}}}}), 422);  // not an option
+  EXPECT_EQ(status_of(t, {{"answers", {{"confidence", "low"}, {"age", "30"}}}}), 422);  // unknown
+}
+
+int parse_status(const std::string& body) {
+  try {
+    parse_answer_request(body);
+    return 200;
+  } catch (const RequestError& e) {
+    return e.status;
+  }
+}
+
+TEST(Validation, RequestShape) {
+  const std::string good =
+      R"({"trial_id": "0123abcd-ef", "position": 1, "task": "S1", "client_duration_ms": 12.5, "ranking": []})";
+  EXPECT_EQ(parse_status(good), 200);
+  const auto r = parse_answer_request(good);
+  EXPECT_EQ(r.trial_id, "0123abcd-ef");
+  EXPECT_EQ(r.position, 1);
+  EXPECT_DOUBLE_EQ(r.client_duration_ms, 12.5);
+  EXPECT_EQ(parse_status("{"), 400);
+  EXPECT_EQ(parse_status("[]"), 400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "short", "position": 1, "task": "S1", "client_duration_ms": 1, "ranking": []})"),
+      400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "0123abcd-ef", "position": "1", "task": "S1", "client_duration_ms": 1, "ranking": []})"),
+      400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "0123abcd-ef", "position": 0, "task": "S1", "client_duration_ms": 1, "ranking": []})"),
+      400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "0123abcd-ef", "position": 1, "task": "S1", "client_duration_ms": -1, "ranking": []})"),
+      400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "0123abcd-ef", "position": 1, "task": "S1", "client_duration_ms": 1})"),
+      400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "0123abcd-ef", "position": 1, "task": "S1", "client_duration_ms": 1, "ranking": [], "answers": {}})"),
+      400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "0123abcd-ef", "position": 1, "task": "S1", "client_duration_ms": 1, "ranking": [], "extra": 1})"),
+      400);
+  EXPECT_EQ(
+      parse_status(
+          R"({"trial_id": "0123abcd/../x", "position": 1, "task": "S1", "client_duration_ms": 1, "ranking": []})"),
+      400);
+}
+
+}  // namespace
+}  // namespace percept::server
