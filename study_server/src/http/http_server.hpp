@@ -15,7 +15,7 @@
 namespace percept::server::http {
 
 struct ServerLimits {
-  std::size_t threads = 4;
+  std::size_t threads = 16;  // handlers block on the group commit: many may wait at once
   std::size_t max_connections = 1024;
   std::size_t body_limit = 256 * 1024;            // bytes per request body
   std::size_t header_limit = 16 * 1024;           // bytes of request line + headers

@@ -14,6 +14,8 @@ namespace {
 // The most bytes one 206 carries: an open range ("bytes=0-") on a big video is answered in
 // pieces, which browsers then ask for one after the other.
 constexpr std::uint64_t max_range_chunk = 8u << 20;
+// Files up to this size are read whole into the response; larger ones stream from disk.
+constexpr std::uint64_t small_file = 1u << 20;
 
 int hex_value(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -195,6 +197,18 @@ Response serve_file(const Request& req, const fs::path& file, const std::string&
     StringResponse res{bhttp::status::ok, req.version()};
     common(res);
     res.content_length(size);
+    return res;
+  }
+  if (size <= small_file) {  // one buffer: header and body leave in one write
+    StringResponse res{bhttp::status::ok, req.version()};
+    common(res);
+    std::ifstream in(file, std::ios::binary);
+    res.body().resize(size);
+    in.read(res.body().data(), static_cast<std::streamsize>(size));
+    if (static_cast<std::uint64_t>(in.gcount()) != size)
+      return error_response(req, bhttp::status::internal_server_error, "read_failed",
+                            "The file could not be read.");
+    res.prepare_payload();
     return res;
   }
   boost::beast::error_code ec;

@@ -313,8 +313,57 @@ void Database::mark_served(std::int64_t participant, int position) {
   s.bind(1, participant).bind(2, static_cast<std::int64_t>(position)).bind(3, now_ms()).step();
 }
 
+// Group commit (leader and followers): every caller queues its trial; whoever finds no commit
+// in progress takes the whole queue and stores it in one transaction, with a savepoint per
+// trial so that one failure does not undo the others. One fsync then confirms many answers,
+// and no caller returns before the transaction holding its trial has committed.
 SubmitOutcome Database::submit(std::int64_t participant, const StoredTrial& trial, bool completes) {
+  PendingSubmit job{participant, &trial, completes, SubmitOutcome::stored, nullptr, false};
+  std::unique_lock lock(queue_mutex_);
+  queue_.push_back(&job);
+  while (!job.done) {
+    if (committing_) {
+      queue_cv_.wait(lock);
+      continue;
+    }
+    committing_ = true;
+    std::vector<PendingSubmit*> batch;
+    batch.swap(queue_);
+    lock.unlock();
+    commit_batch(batch);
+    lock.lock();
+    committing_ = false;
+    for (auto* j : batch) j->done = true;
+    queue_cv_.notify_all();
+  }
+  if (job.error) std::rethrow_exception(job.error);
+  return job.outcome;
+}
+
+void Database::commit_batch(const std::vector<PendingSubmit*>& batch) {
   std::lock_guard lock(mutex_);
+  try {
+    Transaction tx(db_);
+    for (auto* job : batch) {
+      exec("SAVEPOINT trial");
+      try {
+        job->outcome = submit_locked(job->participant, *job->trial, job->completes);
+        exec("RELEASE trial");
+      } catch (...) {
+        job->error = std::current_exception();
+        exec("ROLLBACK TO trial");
+        exec("RELEASE trial");
+      }
+    }
+    tx.commit();  // synchronous=FULL: durable once this returns
+  } catch (...) {
+    for (auto* job : batch)
+      if (!job->error) job->error = std::current_exception();  // nothing of this batch stored
+  }
+}
+
+SubmitOutcome Database::submit_locked(std::int64_t participant, const StoredTrial& trial,
+                                      bool completes) {
   {
     Statement s(db_, "SELECT participant_id, position FROM trials WHERE trial_id = ?");
     s.bind(1, trial.trial_id);
@@ -323,7 +372,6 @@ SubmitOutcome Database::submit(std::int64_t participant, const StoredTrial& tria
                  ? SubmitOutcome::duplicate
                  : SubmitOutcome::conflict;
   }
-  Transaction tx(db_);
   {
     Statement s(db_, "SELECT 1 FROM trials WHERE participant_id = ? AND position = ?");
     s.bind(1, participant).bind(2, static_cast<std::int64_t>(trial.position));
@@ -370,7 +418,6 @@ SubmitOutcome Database::submit(std::int64_t participant, const StoredTrial& tria
     s.bind(1, participant).bind(2, static_cast<std::int64_t>(trial.position + 1)).bind(3, now);
     s.step();
   }
-  tx.commit();  // synchronous=FULL: durable once this returns
   return SubmitOutcome::stored;
 }
 

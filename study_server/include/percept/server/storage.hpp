@@ -2,7 +2,9 @@
 // The study database: SQLite in WAL mode with synchronous=FULL, so that a call that returns has
 // committed (and fsynced) its transaction. One connection behind a mutex: SQLite serialises
 // writers anyway, and the export (another process) reads concurrently through WAL.
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -84,11 +86,25 @@ class Database {
   std::int64_t count_trials();
 
  private:
+  struct PendingSubmit {
+    std::int64_t participant;
+    const StoredTrial* trial;
+    bool completes;
+    SubmitOutcome outcome = SubmitOutcome::stored;
+    std::exception_ptr error;
+    bool done = false;
+  };
+  void commit_batch(const std::vector<PendingSubmit*>& batch);
+  SubmitOutcome submit_locked(std::int64_t participant, const StoredTrial& trial, bool completes);
   void migrate();
   void exec(const char* sql);
   Participant read_participant_row(void* stmt);
   sqlite3* db_ = nullptr;
   std::mutex mutex_;
+  std::mutex queue_mutex_;  // the group-commit queue
+  std::condition_variable queue_cv_;
+  std::vector<PendingSubmit*> queue_;
+  bool committing_ = false;
 };
 
 // Helpers shared by the server parts.

@@ -1,0 +1,197 @@
+// Load test of `percept serve` on loopback (bounded in count and time): throughput and p50/p99
+// latency of durable answer submissions and of static GETs at 1, 16, 64 and 256 connections,
+// and the cost of one synchronous=FULL commit on this disk (what bounds the answers).
+//   server_load [--seconds S] [--levels 1,16,64,256] [--server-threads N]
+#include <sqlite3.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../../tests/unit/server/study_client.hpp"
+
+namespace {
+using namespace percept::test;
+namespace beast = boost::beast;
+namespace bhttp = beast::http;
+using Clock = std::chrono::steady_clock;
+
+// A keep-alive connection that sends requests one after the other.
+class Connection {
+ public:
+  explicit Connection(unsigned short port) : stream_(ioc_) {
+    stream_.connect({boost::asio::ip::make_address("127.0.0.1"), port});
+    stream_.socket().set_option(boost::asio::ip::tcp::no_delay(true));
+  }
+  int send(bhttp::verb method, const std::string& target, const std::string& body,
+           const std::string& token) {
+    bhttp::request<bhttp::string_body> req{method, target, 11};
+    req.set(bhttp::field::host, "127.0.0.1");
+    if (!token.empty()) req.set(bhttp::field::authorization, "Bearer " + token);
+    req.keep_alive(true);
+    req.body() = body;
+    req.prepare_payload();
+    bhttp::write(stream_, req);
+    bhttp::response<bhttp::string_body> res;
+    bhttp::read(stream_, buffer_, res);
+    return static_cast<int>(res.result_int());
+  }
+
+ private:
+  boost::asio::io_context ioc_;
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_;
+};
+
+struct Result {
+  std::size_t ok = 0, failed = 0;
+  double seconds = 0;
+  std::vector<double> latencies_ms;
+};
+
+double percentile(std::vector<double>& v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+}
+
+// Runs `connections` clients for `seconds`; each calls `work(connection, index)` in a loop.
+template <class Work>
+Result run_level(unsigned short port, int connections, double seconds, std::size_t max_requests,
+                 Work work) {
+  Result result;
+  std::mutex mutex;
+  std::atomic<std::size_t> issued{0};
+  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+  std::vector<std::thread> threads;
+  const auto start = Clock::now();
+  for (int c = 0; c < connections; ++c) {
+    threads.emplace_back([&, c] {
+      std::vector<double> local;
+      std::size_t ok = 0, failed = 0;
+      try {
+        Connection conn(port);
+        for (std::size_t i = 0; Clock::now() < end && issued++ < max_requests; ++i) {
+          const auto t0 = Clock::now();
+          const int outcome = work(conn, c, i);
+          if (outcome < 0) break;  // this connection has nothing left to send
+          const bool good = outcome > 0;
+          local.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+          (good ? ok : failed)++;
+        }
+      } catch (const std::exception&) {
+        ++failed;
+      }
+      std::lock_guard lock(mutex);
+      result.ok += ok;
+      result.failed += failed;
+      result.latencies_ms.insert(result.latencies_ms.end(), local.begin(), local.end());
+    });
+  }
+  for (auto& t : threads) t.join();
+  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+double fsync_commit_ms(const fs::path& dir) {
+  sqlite3* db = nullptr;
+  sqlite3_open((dir / "fsync.sqlite").c_str(), &db);
+  sqlite3_exec(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; CREATE TABLE t(x)", nullptr,
+               nullptr, nullptr);
+  const int n = 300;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < n; ++i)
+    sqlite3_exec(db, "INSERT INTO t VALUES(1)", nullptr, nullptr, nullptr);
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / n;
+  sqlite3_close(db);
+  return ms;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double seconds = 3;
+  std::string threads = "16";
+  std::vector<int> levels = {1, 16, 64, 256};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--server-threads") threads = argv[i + 1];
+    if (a == "--seconds") seconds = std::clamp(std::stod(argv[i + 1]), 0.2, 20.0);
+    if (a == "--levels") {
+      levels.clear();
+      std::stringstream s(argv[i + 1]);
+      for (std::string x; std::getline(s, x, ',');)
+        levels.push_back(std::clamp(std::stoi(x), 1, 512));
+    }
+  }
+  const fs::path work = temp_dir("bench");
+  make_study(work / "study", "columns");
+  ServerProcess server(work / "study", work / "db.sqlite", work,
+                       {"--max-connections", "2048", "--threads", threads});
+  const unsigned short port = server.port;
+  nlohmann::json report = {{"fsync_commit_ms", fsync_commit_ms(work)},
+                           {"levels", nlohmann::json::array()}};
+
+  for (int c : levels) {
+    // Durable answers: each connection walks through fresh participants' four tasks in order.
+    // Sessions are made before the timed part (they are writes too, but not what is measured).
+    const std::size_t max_answers = 40000;
+    const std::size_t per_conn =
+        std::max<std::size_t>(8, static_cast<std::size_t>(2500 * seconds / c) + 4);
+    std::vector<std::vector<std::pair<std::string, std::vector<std::string>>>> pools(
+        c);  // token, answers
+    {
+      std::vector<std::thread> makers;
+      for (int k = 0; k < std::min(c, 16); ++k)
+        makers.emplace_back([&, k] {
+          for (int j = k; j < c; j += std::min(c, 16))
+            for (std::size_t s = 0; s < (per_conn + 3) / 4; ++s) {
+              const Session session = start_session(port);
+              std::vector<std::string> bodies;
+              int n = 0;
+              for (const auto& task : session.state["tasks"])
+                bodies.push_back(
+                    valid_answer(task, "bench-" + std::to_string(c) + "-" + std::to_string(j) +
+                                           "-" + std::to_string(s) + "-" + std::to_string(n++))
+                        .dump());
+              pools[j].push_back({session.token, bodies});
+            }
+        });
+      for (auto& t : makers) t.join();
+    }
+    Result answers =
+        run_level(port, c, seconds, max_answers, [&](Connection& conn, int j, std::size_t i) {
+          if (i / 4 >= pools[j].size()) return -1;  // pool used up: stop, never resend
+          const auto& [token, bodies] = pools[j][i / 4];
+          return conn.send(bhttp::verb::post, "/api/answer", bodies[i % 4], token) == 200 ? 1 : 0;
+        });
+    Result gets = run_level(port, c, seconds, 400000, [&](Connection& conn, int, std::size_t) {
+      return conn.send(bhttp::verb::get, "/style.css", "", "") == 200 ? 1 : 0;
+    });
+    nlohmann::json level = {{"connections", c},
+                            {"answers_per_s", answers.ok / answers.seconds},
+                            {"answers_ok", answers.ok},
+                            {"answers_failed", answers.failed},
+                            {"answer_p50_ms", percentile(answers.latencies_ms, 0.50)},
+                            {"answer_p99_ms", percentile(answers.latencies_ms, 0.99)},
+                            {"gets_per_s", gets.ok / gets.seconds},
+                            {"gets_failed", gets.failed},
+                            {"get_p50_ms", percentile(gets.latencies_ms, 0.50)},
+                            {"get_p99_ms", percentile(gets.latencies_ms, 0.99)}};
+    std::printf(
+        "%4d conn: %7.0f answers/s (p50 %6.2f ms, p99 %7.2f ms, %zu failed)  %8.0f GET/s (p50 "
+        "%5.2f ms, p99 %6.2f ms)\n",
+        c, level["answers_per_s"].get<double>(), level["answer_p50_ms"].get<double>(),
+        level["answer_p99_ms"].get<double>(), answers.failed, level["gets_per_s"].get<double>(),
+        level["get_p50_ms"].get<double>(), level["get_p99_ms"].get<double>());
+    std::fflush(stdout);
+    report["levels"].push_back(level);
+  }
+  server.stop(SIGTERM);
+  std::cout << report.dump(2) << std::endl;
+  fs::remove_all(work);
+}
