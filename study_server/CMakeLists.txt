@@ -23,10 +23,14 @@ target_link_libraries(percept_server
   PRIVATE percept_analysis percept_warnings Boost::headers SQLite::SQLite3 OpenSSL::Crypto
           Threads::Threads)
 
-# The request-validation fuzzer (libFuzzer): only with clang, never in CI.
+# The request-validation fuzzer (libFuzzer): only with clang and -DPERCEPT_BUILD_FUZZERS=ON,
+# never in CI. The validation source is compiled into it so that libFuzzer sees its coverage.
+option(PERCEPT_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND PERCEPT_BUILD_FUZZERS)
-  add_executable(percept_fuzz_answer fuzz/fuzz_answer.cpp)
-  target_link_libraries(percept_fuzz_answer PRIVATE percept_server percept_warnings)
+  add_executable(percept_fuzz_answer fuzz/fuzz_answer.cpp src/study/validation.cpp)
+  target_include_directories(percept_fuzz_answer PRIVATE include)
+  target_link_libraries(percept_fuzz_answer PRIVATE percept_core nlohmann_json::nlohmann_json
+                        percept_warnings)
   target_compile_options(percept_fuzz_answer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(percept_fuzz_answer PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()
