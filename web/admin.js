@@ -56,9 +56,21 @@ async function refresh() {
     tasks.append(h, tbl);
     if (t.warning) { const p = document.createElement("p"); p.textContent = t.warning; tasks.appendChild(p); }
   }
-  document.getElementById("participants").replaceChildren(table(["participant", "status", "condition", "language", "started", "finished", "progress", "durations (s)"],
+  const people = table(["participant", "status", "condition", "language", "started", "finished", "progress", "durations (s)", ""],
     s.participants.map((p) => [[p.participant], [p.status], [p.condition], [p.language], [p.started_at], [p.finished_at || null], [`${p.answered}/${p.tasks}`, 1],
-      [p.durations.map((d) => `${d.task}: ${(d.client_ms / 1000).toFixed(1)}`).join(", ")]])));
+      [p.durations.map((d) => `${d.task}: ${(d.client_ms / 1000).toFixed(1)}`).join(", ")], [""]]));
+  s.participants.forEach((p, i) => {
+    if (p.status === "completed") return;
+    const next = p.status === "abandoned" ? "active" : "abandoned";
+    const b = document.createElement("button");
+    b.textContent = next === "abandoned" ? "mark abandoned" : "reactivate";
+    b.addEventListener("click", async () => {
+      await fetch(`/api/admin/participants/${encodeURIComponent(p.participant)}/status`, { method: "POST", headers: { Authorization: `Bearer ${secret}`, "Content-Type": "application/json" }, body: JSON.stringify({ status: next }) });
+      refresh();
+    });
+    people.rows[i + 1].cells[8].appendChild(b);
+  });
+  document.getElementById("participants").replaceChildren(people);
   document.getElementById("updated").textContent = `updated ${new Date().toLocaleTimeString()}`;
   return true;
 }

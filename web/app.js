@@ -27,7 +27,7 @@ const queue = {
   load() { try { return JSON.parse(localStorage.getItem(key("queue")) || "[]"); } catch (_) { return []; } },
   store(items) { localStorage.setItem(key("queue"), JSON.stringify(items)); },
   push(answer) { const q = this.load(); q.push(answer); this.store(q); },
-  flushing: null, delay: 1000, waiters: [],
+  flushing: null, delay: 1000, wake: null,
   // Sends the queue in order; resolves when it is empty.
   flush() {
     if (!this.flushing) this.flushing = this.run().finally(() => { this.flushing = null; });
@@ -52,14 +52,15 @@ const queue = {
           if (r.status === 401) break;
         } else {
           saveStatus.textContent = t(lang, "offline");
-          await new Promise((ok) => setTimeout(ok, this.delay));
+          await new Promise((ok) => { this.wake = ok; setTimeout(ok, this.delay); });
           this.delay = Math.min(this.delay * 2, 15000);
         }
       }
     }
   },
 };
-window.addEventListener("online", () => queue.flush());
+// Back online: resend now rather than at the end of the backoff.
+window.addEventListener("online", () => { queue.delay = 1000; if (queue.wake) queue.wake(); queue.flush(); });
 
 function showSaveStatus(pending) {
   saveStatus.textContent = pending ? `${pending} ${t(lang, "pending")}` : (state && state.answered ? t(lang, "saved") : "");

@@ -45,7 +45,9 @@ try {
   await page.click("#continue");
 
   // Keyboard only: focus an item, Enter selects it, Tab to a bottom slot, Enter places it.
+  // The network goes away for the rest of the study: answers wait in the browser.
   await page.waitForSelector(".task-row_ranking .rows:not(.is-loading)", { timeout: 60000 });
+  await context.setOffline(true);
   const ids = await page.$$eval(".row-top .stimulus", (n) => n.map((x) => x.dataset.id));
   const order = [5, 4, 3, 2, 1, 0];
   for (const [k, m] of order.entries()) {
@@ -62,7 +64,13 @@ try {
   await page.waitForSelector(".questionnaire");
   await page.check('input[name="confidence"][value="medium"]');
   await page.click("#continue");
-  await page.waitForSelector("#completion-code");
+  await page.waitForTimeout(1500);
+  assert.equal(await page.locator("#completion-code").count(), 0, "no completion code before the server has the answers");
+  const pending = await page.evaluate(() => Object.entries(localStorage).filter(([k]) => k.endsWith(":queue")).map(([, v]) => JSON.parse(v).length)[0]);
+  assert.equal(pending, 2, "both answers wait in the browser");
+  assert.equal(exportResponses(server.db)[0].trials.length, 2);
+  await context.setOffline(false);
+  await page.waitForSelector("#completion-code", { timeout: 30000 });
   assert.equal(await page.textContent("#completion-code"), "C0DE-11");
 
   const [p] = exportResponses(server.db);

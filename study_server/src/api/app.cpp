@@ -84,6 +84,7 @@ http::Response App::route(const http::Request& req, const std::string& path) {
     if (path == "/api/state" && get) return get_state(req);
     if (path == "/api/answer" && post) return post_answer(req);
     if (path == "/api/admin/summary" && get) return admin_summary(req);
+    if (path.rfind("/api/admin/participants/", 0) == 0 && post) return admin_set_status(req, path);
     if (path == "/api/admin/export.json" && get) return admin_export(req, "json");
     if (path == "/api/admin/export.csv" && get) return admin_export(req, "csv");
     throw RequestError(404, "not_found", "there is no such API endpoint (or not for this method)");
@@ -268,6 +269,30 @@ http::Response App::post_answer(const http::Request& req) {
 http::Response App::admin_summary(const http::Request& req) {
   require_admin(req);
   return http::json_response(req, status::ok, dashboard_summary(study_, db_));
+}
+
+// POST /api/admin/participants/P0007/status {"status": "abandoned" | "active"}: a participant
+// marked abandoned no longer counts for the balance of conditions and cannot answer.
+http::Response App::admin_set_status(const http::Request& req, const std::string& path) {
+  require_admin(req);
+  const std::string prefix = "/api/admin/participants/", suffix = "/status";
+  if (path.size() <= prefix.size() + suffix.size() + 1 || path[prefix.size()] != 'P' ||
+      path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0)
+    throw RequestError(404, "not_found", "expected /api/admin/participants/P<number>/status");
+  const std::string digits =
+      path.substr(prefix.size() + 1, path.size() - prefix.size() - 1 - suffix.size());
+  if (digits.empty() || digits.size() > 12 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    throw RequestError(404, "not_found", "no such participant");
+  const nlohmann::json body = parse_body_object(req);
+  const auto it = body.find("status");
+  if (it == body.end() || !it->is_string() || (*it != "abandoned" && *it != "active"))
+    throw RequestError(422, "bad_status", "'status' must be \"abandoned\" or \"active\"");
+  if (!db_.set_status(std::stoll(digits), it->get<std::string>(), /*only_unfinished=*/true))
+    throw RequestError(404, "not_found", "no such participant, or it has completed");
+  return http::json_response(
+      req, status::ok,
+      {{"participant", path.substr(prefix.size(), digits.size() + 1)}, {"status", *it}});
 }
 
 http::Response App::admin_export(const http::Request& req, const std::string& format) {

@@ -23,6 +23,7 @@ class App {
   http::Response get_state(const http::Request& req);
   http::Response post_answer(const http::Request& req);
   http::Response admin_summary(const http::Request& req);
+  http::Response admin_set_status(const http::Request& req, const std::string& path);
   http::Response admin_export(const http::Request& req, const std::string& format);
   http::Response static_file(const http::Request& req, const std::filesystem::path& root,
                              const std::string& relative, const std::string& cache);

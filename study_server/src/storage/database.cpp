@@ -463,9 +463,12 @@ void Database::for_each_participant(const std::function<void(const Participant&)
   }
 }
 
-bool Database::set_status(std::int64_t participant, const std::string& status) {
+bool Database::set_status(std::int64_t participant, const std::string& status,
+                          bool only_unfinished) {
   std::lock_guard lock(mutex_);
-  Statement s(db_, "UPDATE participants SET status = ? WHERE id = ?");
+  Statement s(db_, only_unfinished
+                       ? "UPDATE participants SET status = ? WHERE id = ? AND status != 'completed'"
+                       : "UPDATE participants SET status = ? WHERE id = ?");
   s.bind(1, status).bind(2, participant).step();
   return sqlite3_changes(db_) > 0;
 }

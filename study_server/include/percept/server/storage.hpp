@@ -77,7 +77,9 @@ class Database {
   std::vector<StoredTrial> trials(std::int64_t participant);
   // Calls `visit` for each participant in id order (one at a time: memory does not grow).
   void for_each_participant(const std::function<void(const Participant&)>& visit);
-  bool set_status(std::int64_t participant, const std::string& status);
+  // Sets the status; with only_unfinished, a completed participant is left as it is.
+  bool set_status(std::int64_t participant, const std::string& status,
+                  bool only_unfinished = false);
 
   std::optional<std::string> meta(const std::string& key);
   void set_meta(const std::string& key, const std::string& value);
