@@ -2,7 +2,7 @@
 # server on an ephemeral loopback port with a synthetic study.
 find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
-  foreach(case column_ranking row_ranking)
+  foreach(case column_ranking row_ranking touch)
     add_test(NAME browser.${case}
              COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${case}.test.mjs)
     set_tests_properties(browser.${case} PROPERTIES

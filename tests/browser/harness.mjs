@@ -30,11 +30,12 @@ export async function startServer(dir) {
   return { child, port, db, secret, url: `http://127.0.0.1:${port}/`, stop: () => new Promise((r) => { child.on("exit", r); child.kill("SIGTERM"); }) };
 }
 
-export async function launch(dir) {
+export async function launch(dir, options = {}) {
   return chromium.launchPersistentContext(join(dir, "profile"), {
     executablePath: "/usr/bin/chromium",
     headless: true,
     viewport: { width: 1600, height: 1000 },
+    ...options,
     args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
       "--disable-background-networking", "--disable-component-update", "--disable-sync",
       "--autoplay-policy=no-user-gesture-required"],
