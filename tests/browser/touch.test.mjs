@@ -31,6 +31,8 @@ try {
     await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: point(x, y) });
   }
   await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await cdp.detach();
+  await page.waitForTimeout(600);  // let the gesture end before the taps
   assert.equal(await page.locator(`.column[data-index="0"] .pair[data-id="${ids[9]}"]`).count(), 1, "the touch drag placed the pair");
   for (const [c, members] of plan.entries()) {
     for (const m of members) {
