@@ -1,6 +1,8 @@
 #include "percept/server/serve.hpp"
 
 #include <fstream>
+
+#include <boost/asio/ip/address.hpp>
 #include <iostream>
 
 #include "admin/crypto.hpp"
@@ -34,6 +36,9 @@ std::string admin_secret_hash(Database& db) {
 }  // namespace
 
 void serve(const ServeOptions& options, const std::function<void(unsigned short)>& on_listening) {
+  boost::system::error_code bad_address;
+  boost::asio::ip::make_address(options.bind, bad_address);  // refuse before touching the db
+  if (bad_address) throw UsageError("'" + options.bind + "' is not an IP address to bind");
   const Study study = load_study(options.study_dir);
   const fs::path web = options.web_dir.empty() ? default_web_dir() : options.web_dir;
   if (!fs::exists(web / "index.html"))

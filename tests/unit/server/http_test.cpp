@@ -2,6 +2,7 @@
 // bad input, static files (ETag, Range, traversal), slow and malformed clients, graceful stop.
 #include <gtest/gtest.h>
 
+#include "process.hpp"
 #include "study_client.hpp"
 
 namespace percept::test {
@@ -221,6 +222,18 @@ TEST_F(HttpTest, AdminNeedsTheSecret) {
       request(port(), "GET", "/api/admin/export.csv", "", {{"Authorization", "Bearer " + secret}});
   ASSERT_EQ(csv.status, 200);
   EXPECT_EQ(csv.body.rfind("participant,status,condition,task", 0), 0u);
+}
+
+TEST(ServerCommandLine, ClearErrorsAndExitCodes) {
+  const auto missing_db = run_percept({"export", "--db", "/nonexistent/db.sqlite"});
+  EXPECT_EQ(missing_db.exit_code, 1);
+  EXPECT_NE(missing_db.err.find("no database at"), std::string::npos) << missing_db.err;
+  const auto missing_study = run_percept({"serve", "/nonexistent/study"});
+  EXPECT_EQ(missing_study.exit_code, 1);
+  EXPECT_NE(missing_study.err.find("no study.json"), std::string::npos) << missing_study.err;
+  EXPECT_EQ(run_percept({"export", "--db", "x.sqlite", "--format", "xml"}).exit_code, 2);
+  EXPECT_EQ(run_percept({"serve", "/tmp", "--bind", "not-an-address"}).exit_code, 2);
+  EXPECT_EQ(run_percept({"serve", "--help"}).exit_code, 0);
 }
 
 }  // namespace
