@@ -224,6 +224,25 @@ TEST_F(HttpTest, AdminNeedsTheSecret) {
   EXPECT_EQ(csv.body.rfind("participant,status,condition,task", 0), 0u);
 }
 
+TEST(ServerLimits, ConnectionCap) {
+  const fs::path work = temp_dir("cap");
+  make_study(work / "study", "columns");
+  ServerProcess server(work / "study", work / "db.sqlite", work, {"--max-connections", "3"});
+  boost::asio::io_context ioc;
+  std::vector<std::unique_ptr<boost::asio::ip::tcp::socket>> idle;
+  for (int i = 0; i < 3; ++i) {
+    idle.push_back(std::make_unique<boost::asio::ip::tcp::socket>(ioc));
+    idle.back()->connect({boost::asio::ip::make_address("127.0.0.1"), server.port});
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(request(server.port, "GET", "/api/health").status, 0) << "over the cap: closed";
+  idle.clear();  // the slots free up
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(request(server.port, "GET", "/api/health").status, 200);
+  EXPECT_EQ(server.stop(SIGTERM), 0);
+  fs::remove_all(work);
+}
+
 TEST(ServerCommandLine, ClearErrorsAndExitCodes) {
   const auto missing_db = run_percept({"export", "--db", "/nonexistent/db.sqlite"});
   EXPECT_EQ(missing_db.exit_code, 1);
