@@ -17,7 +17,8 @@ percept::server::Task make_task(percept::server::TaskType type) {
   t.max_per_column = 3;
   t.items = {"a", "b", "c", "d", "e", "f"};
   t.criteria = {"contrast", "sharpness", "scale"};
-  t.questions = {{"confidence", "choice", {}, {"low", "high"}, true}, {"comments", "text", {}, {}, false}};
+  t.questions = {{"confidence", "choice", {}, {"low", "high"}, true},
+                 {"comments", "text", {}, {}, false}};
   return t;
 }
 
@@ -25,8 +26,9 @@ percept::server::Task make_task(percept::server::TaskType type) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace percept::server;
-  static const Task tasks[] = {make_task(TaskType::column_ranking), make_task(TaskType::row_ranking),
-                               make_task(TaskType::criteria_form), make_task(TaskType::questionnaire)};
+  static const Task tasks[] = {make_task(TaskType::column_ranking),
+                               make_task(TaskType::row_ranking), make_task(TaskType::criteria_form),
+                               make_task(TaskType::questionnaire)};
   try {
     const AnswerRequest r =
         parse_answer_request(std::string_view(reinterpret_cast<const char*>(data), size));
