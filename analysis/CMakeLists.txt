@@ -3,6 +3,10 @@ add_library(percept_analysis
   src/tail.cpp
   src/ranking.cpp
   src/kendall.cpp
+  src/exact_distributions.cpp
+  src/rank_tests.cpp
+  src/shapiro_wilk.cpp
+  src/correlation.cpp
   cli/register.cpp)
 target_include_directories(percept_analysis PUBLIC include)
 target_link_libraries(percept_analysis PUBLIC percept_core PRIVATE percept_warnings Boost::headers)

@@ -1,2 +1,4 @@
 # Unit tests of the analysis part (percept_add_test ... LABELS unit).
 percept_add_test(analysis_ranking_test LABELS unit SOURCES ranking_test.cpp LIBS percept_analysis)
+percept_add_test(analysis_reference_test LABELS unit SOURCES reference_test.cpp
+                 LIBS percept_analysis nlohmann_json::nlohmann_json)
