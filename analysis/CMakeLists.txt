@@ -7,6 +7,8 @@ add_library(percept_analysis
   src/rank_tests.cpp
   src/shapiro_wilk.cpp
   src/correlation.cpp
+  src/case_v.cpp
+  src/pairwise.cpp
   cli/register.cpp)
 target_include_directories(percept_analysis PUBLIC include)
-target_link_libraries(percept_analysis PUBLIC percept_core PRIVATE percept_warnings Boost::headers)
+target_link_libraries(percept_analysis PUBLIC percept_core PRIVATE percept_warnings Boost::headers Eigen3::Eigen Threads::Threads)

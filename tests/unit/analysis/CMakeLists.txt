@@ -2,3 +2,4 @@
 percept_add_test(analysis_ranking_test LABELS unit SOURCES ranking_test.cpp LIBS percept_analysis)
 percept_add_test(analysis_reference_test LABELS unit SOURCES reference_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
+percept_add_test(analysis_scaling_test LABELS unit SOURCES scaling_test.cpp LIBS percept_analysis)
