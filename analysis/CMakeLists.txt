@@ -9,6 +9,8 @@ add_library(percept_analysis
   src/correlation.cpp
   src/case_v.cpp
   src/pairwise.cpp
+  src/input.cpp
+  cli/stats_commands.cpp
   cli/register.cpp)
 target_include_directories(percept_analysis PUBLIC include)
 target_link_libraries(percept_analysis PUBLIC percept_core PRIVATE percept_warnings Boost::headers Eigen3::Eigen Threads::Threads)

@@ -3,8 +3,11 @@
 
 namespace percept::analysis {
 
+void register_stats_command(CLI::App& app);    // stats_commands.cpp
+void register_analyze_command(CLI::App& app);  // analyze_command.cpp
+
 void register_commands(CLI::App& app) {
-  cli::add_unbuilt_verb(app, "stats", "Ranking statistics: Kendall's W, Thurstone, rank tests", 3);
+  register_stats_command(app);
   cli::add_unbuilt_verb(app, "analyze", "Analyse a responses export into tables and a report", 3);
 }
 

@@ -1,0 +1,269 @@
+// `percept stats SUBVERB`: the statistics of DESIGN.md §3 on a ranking CSV or sample files.
+#include <memory>
+#include <sstream>
+
+#include "format.hpp"
+#include "percept/analysis/case_v.hpp"
+#include "percept/analysis/commands.hpp"
+#include "percept/analysis/correlation.hpp"
+#include "percept/analysis/input.hpp"
+#include "percept/analysis/normality.hpp"
+#include "percept/analysis/rank_tests.hpp"
+#include "percept/analysis/ranking.hpp"
+#include "percept/core/cli.hpp"
+#include "percept/core/errors.hpp"
+#include "percept/core/json_output.hpp"
+
+namespace percept::analysis {
+namespace {
+
+using cli_util::fmt;
+using cli_util::fmt_p;
+using nlohmann::json;
+
+struct TwoSampleArgs {
+  std::string a, b, alternative = "two-sided", method = "auto";
+  bool no_continuity = false, continuity = false;
+};
+
+void add_two_sample(CLI::App* cmd, TwoSampleArgs& args, bool paired) {
+  cmd->add_option("A", args.a,
+                  "First sample file (numbers separated by newlines, commas or spaces)")
+      ->required();
+  cmd->add_option("B", args.b, paired ? "Second sample file (paired with A)" : "Second sample file")
+      ->required();
+  cmd->add_option("--alternative", args.alternative, "two-sided | less | greater")
+      ->capture_default_str();
+  cmd->add_option("--method", args.method,
+                  "auto | exact | asymptotic (exact with ties: permutation distribution)")
+      ->capture_default_str();
+  if (paired) {
+    cmd->add_flag("--continuity", args.continuity,
+                  "Continuity correction of the normal approximation (off by default, as scipy)");
+    cmd->add_flag("--no-continuity", args.no_continuity, "No continuity correction (default)");
+  } else {
+    cmd->add_flag("--no-continuity", args.no_continuity,
+                  "No continuity correction of the normal approximation");
+  }
+}
+
+void print_rank_test(const RankTest& t, const char* stat_key, const std::string& title,
+                     const TwoSampleArgs& args) {
+  json j{{stat_key, t.statistic}, {"p", t.p}, {"log10_p", t.log10_p},
+         {"method", t.method},    {"z", t.z}, {"alternative", args.alternative}};
+  if (t.method != "asymptotic") j.erase("z");
+  std::ostringstream s;
+  s << title << " (" << args.alternative << ", " << t.method << "): " << stat_key << " = "
+    << fmt(t.statistic) << ", p = " << fmt_p(t.p, t.log10_p);
+  cli::print_result(j, s.str());
+}
+
+void add_kendall_w(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "kendall-w", "Kendall's coefficient of concordance W");
+  auto path = std::make_shared<std::string>();
+  auto no_tc = std::make_shared<bool>(false);
+  cmd->add_option("RANKS", *path, "Ranking CSV: header of item names, one row per judge")
+      ->required();
+  cmd->add_flag("--no-tie-correction", *no_tc, "Kendall's W without the correction for ties");
+  cmd->callback([path, no_tc] {
+    const auto m = read_ranking_csv(*path);
+    const auto w = kendall_w(m, !*no_tc);
+    json j{
+        {"W", w.W}, {"chi2", w.chi2}, {"df", w.df},           {"p", w.p},
+        {"m", w.m}, {"n", w.n},       {"log10_p", w.log10_p}, {"tie_corrected", w.tie_corrected}};
+    std::ostringstream s;
+    s << "Kendall's W = " << fmt(w.W) << (w.tie_corrected ? " (tie-corrected)" : "")
+      << ", chi2 = " << fmt(w.chi2) << ", df = " << w.df << ", p = " << fmt_p(w.p, w.log10_p)
+      << "  [" << w.m << " judges, " << w.n << " items]";
+    cli::print_result(j, s.str());
+  });
+}
+
+void add_friedman(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "friedman", "Friedman's test (equals the tie-corrected W test)");
+  auto path = std::make_shared<std::string>();
+  cmd->add_option("RANKS", *path, "Ranking CSV")->required();
+  cmd->callback([path] {
+    const auto f = friedman(read_ranking_csv(*path));
+    json j{{"statistic", f.statistic}, {"df", f.df}, {"p", f.p}, {"log10_p", f.log10_p}};
+    cli::print_result(j, "Friedman chi2 = " + fmt(f.statistic) + ", df = " + fmt(f.df) +
+                             ", p = " + fmt_p(f.p, f.log10_p));
+  });
+}
+
+struct ThurstoneArgs {
+  std::string path, method;
+  std::size_t bootstrap = 200;
+  std::uint64_t seed = 1;
+  double prior = 0.5, confidence = 0.95;
+};
+
+void add_thurstone(CLI::App& stats) {
+  auto* cmd =
+      cli::add_verb(stats, "thurstone", "Interval scale from rankings (thesis z or Case V)");
+  auto a = std::make_shared<ThurstoneArgs>();
+  cmd->add_option("RANKS", a->path, "Ranking CSV")->required();
+  cmd->add_option("--method", a->method,
+                  "thesis: eq. 10.2-10.3 z-scores; case-v: maximum-likelihood Case V")
+      ->required();
+  cmd->add_option("--bootstrap", a->bootstrap, "Case V: bootstrap resamples of the judges")
+      ->capture_default_str();
+  cmd->add_option("--seed", a->seed, "Case V: bootstrap seed")->capture_default_str();
+  cmd->add_option("--prior", a->prior, "Case V: weight of the tie prior per pair")
+      ->capture_default_str();
+  cmd->add_option("--confidence", a->confidence, "Case V: level of the percentile intervals")
+      ->capture_default_str();
+  cmd->callback([a] {
+    if (a->method != "thesis" && a->method != "case-v")
+      throw UsageError("--method must be thesis or case-v, not '" + a->method + "'");
+    const auto m = read_ranking_csv(a->path);
+    std::ostringstream s;
+    if (a->method == "thesis") {
+      const auto t = thurstone_thesis(m);
+      json j{{"items", t.items},
+             {"z", t.z},
+             {"p", t.p},
+             {"mean_rank", t.mean_rank},
+             {"method", "thesis"}};
+      if (!t.warning.empty()) json_output::add_warning(j, t.warning);
+      s << "item\tmean rank\tp\tz\n";
+      for (std::size_t i = 0; i < t.items.size(); ++i)
+        s << t.items[i] << '\t' << fmt(t.mean_rank[i]) << '\t' << fmt(t.p[i]) << '\t' << fmt(t.z[i])
+          << '\n';
+      cli::print_result(j, s.str());
+      return;
+    }
+    CaseVOptions o;
+    o.bootstrap = a->bootstrap;
+    o.seed = a->seed;
+    o.prior_weight = a->prior;
+    o.confidence = a->confidence;
+    const auto c = thurstone_case_v(m, o);
+    json j{{"items", c.items},         {"scale", c.scale_jod},     {"ci_low", c.ci_low_jod},
+           {"ci_high", c.ci_high_jod}, {"scale_z", c.scale_z},     {"ci_low_z", c.ci_low_z},
+           {"ci_high_z", c.ci_high_z}, {"units", "JOD"},           {"bootstrap", c.bootstrap},
+           {"seed", c.seed},           {"prior_weight", a->prior}, {"confidence", a->confidence},
+           {"method", "case-v"}};
+    s << "item\tscale (JOD)\tci low\tci high\tscale (z)\n";
+    for (std::size_t i = 0; i < c.items.size(); ++i)
+      s << c.items[i] << '\t' << fmt(c.scale_jod[i]) << '\t'
+        << (c.ci_low_jod.empty() ? "-" : fmt(c.ci_low_jod[i])) << '\t'
+        << (c.ci_high_jod.empty() ? "-" : fmt(c.ci_high_jod[i])) << '\t' << fmt(c.scale_z[i])
+        << '\n';
+    cli::print_result(j, s.str());
+  });
+}
+
+void add_mann_whitney(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "mann-whitney", "Wilcoxon rank-sum / Mann-Whitney U test");
+  auto a = std::make_shared<TwoSampleArgs>();
+  add_two_sample(cmd, *a, false);
+  cmd->callback([a] {
+    const auto alt = parse_alternative(a->alternative);
+    const auto method = parse_method(a->method);
+    const auto t =
+        mann_whitney_u(read_samples(a->a), read_samples(a->b), alt, method, !a->no_continuity);
+    print_rank_test(t, "U", "Mann-Whitney U", *a);
+  });
+}
+
+void add_wilcoxon(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "wilcoxon", "Wilcoxon signed-rank test of paired samples");
+  auto a = std::make_shared<TwoSampleArgs>();
+  add_two_sample(cmd, *a, true);
+  cmd->callback([a] {
+    if (a->continuity && a->no_continuity)
+      throw UsageError("--continuity and --no-continuity exclude each other");
+    const auto t = wilcoxon_signed_rank(read_samples(a->a), read_samples(a->b),
+                                        parse_alternative(a->alternative), parse_method(a->method),
+                                        a->continuity);
+    print_rank_test(t, "statistic", "Wilcoxon signed-rank", *a);
+  });
+}
+
+void add_shapiro(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "shapiro", "Shapiro-Wilk normality test (AS R94)");
+  auto path = std::make_shared<std::string>();
+  cmd->add_option("X", *path, "Sample file")->required();
+  cmd->callback([path] {
+    const auto x = read_samples(*path);
+    const auto r = shapiro_wilk(x);
+    cli::print_result({{"W", r.W}, {"p", r.p}, {"n", x.size()}},
+                      "Shapiro-Wilk W = " + fmt(r.W) + ", p = " + fmt(r.p) +
+                          "  [n = " + std::to_string(x.size()) + "]");
+  });
+}
+
+void add_pearson(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "pearson", "Pearson's r and the least-squares line");
+  auto a = std::make_shared<std::pair<std::string, std::string>>();
+  cmd->add_option("X", a->first, "Sample file")->required();
+  cmd->add_option("Y", a->second, "Sample file")->required();
+  cmd->callback([a] {
+    const auto r = pearson(read_samples(a->first), read_samples(a->second));
+    json j{{"r", r.r},
+           {"p", r.p},
+           {"slope", r.slope},
+           {"intercept", r.intercept},
+           {"r2", r.r2},
+           {"slope_p", r.slope_p},
+           {"slope_stderr", r.slope_stderr},
+           {"intercept_stderr", r.intercept_stderr},
+           {"n", r.n}};
+    if (!r.warning.empty()) json_output::add_warning(j, r.warning);
+    std::string text = "Pearson r = " + fmt(r.r) + ", p = " + fmt(r.p) + "; y = " + fmt(r.slope) +
+                       " x + " + fmt(r.intercept) + ", r2 = " + fmt(r.r2);
+    if (!r.warning.empty()) text += "\nwarning: " + r.warning;
+    cli::print_result(j, text);
+  });
+}
+
+void add_kendall_tau(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "kendall-tau", "Kendall's rank correlation tau-b");
+  auto a = std::make_shared<std::array<std::string, 3>>();
+  (*a)[2] = "auto";
+  cmd->add_option("X", (*a)[0], "Sample file")->required();
+  cmd->add_option("Y", (*a)[1], "Sample file")->required();
+  cmd->add_option("--method", (*a)[2], "auto | exact | asymptotic")->capture_default_str();
+  cmd->callback([a] {
+    const auto method = parse_method((*a)[2]);
+    const auto r = kendall_tau(read_samples((*a)[0]), read_samples((*a)[1]), method);
+    json j{{"tau", r.tau}, {"p", r.p}, {"method", r.method}};
+    if (!r.warning.empty()) json_output::add_warning(j, r.warning);
+    cli::print_result(j, "Kendall tau-b = " + fmt(r.tau) + ", p = " + fmt(r.p) + " (" + r.method +
+                             ")" + (r.warning.empty() ? "" : "\nwarning: " + r.warning));
+  });
+}
+
+void add_spearman(CLI::App& stats) {
+  auto* cmd = cli::add_verb(stats, "spearman", "Spearman's rank correlation rho");
+  auto a = std::make_shared<std::pair<std::string, std::string>>();
+  cmd->add_option("X", a->first, "Sample file")->required();
+  cmd->add_option("Y", a->second, "Sample file")->required();
+  cmd->callback([a] {
+    const auto r = spearman(read_samples(a->first), read_samples(a->second));
+    json j{{"rho", r.rho}, {"p", r.p}};
+    if (!r.warning.empty()) json_output::add_warning(j, r.warning);
+    cli::print_result(j, "Spearman rho = " + fmt(r.rho) + ", p = " + fmt(r.p) +
+                             (r.warning.empty() ? "" : "\nwarning: " + r.warning));
+  });
+}
+
+}  // namespace
+
+void register_stats_command(CLI::App& app) {
+  auto* stats =
+      cli::add_verb(app, "stats", "Ranking statistics: Kendall's W, Thurstone, rank tests");
+  stats->require_subcommand(1);
+  add_kendall_w(*stats);
+  add_friedman(*stats);
+  add_thurstone(*stats);
+  add_mann_whitney(*stats);
+  add_wilcoxon(*stats);
+  add_shapiro(*stats);
+  add_pearson(*stats);
+  add_kendall_tau(*stats);
+  add_spearman(*stats);
+}
+
+}  // namespace percept::analysis

@@ -1,0 +1,156 @@
+#include "percept/analysis/input.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "percept/core/errors.hpp"
+
+namespace percept::analysis {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RuntimeError("cannot read '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// One CSV line into cells (double quotes quote, "" is a quote).
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cur;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.push_back(trim(cur));
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  cells.push_back(trim(cur));
+  return cells;
+}
+
+// A finite number or a sentence saying what is wrong with it.
+bool parse_number(const std::string& cell, double& value, std::string& why) {
+  if (cell.empty()) {
+    why = "is empty";
+    return false;
+  }
+  char* end = nullptr;
+  value = std::strtod(cell.c_str(), &end);
+  if (end != cell.c_str() + cell.size()) {
+    why = "is not a number ('" + cell + "')";
+    return false;
+  }
+  if (std::isnan(value)) {
+    why = "is NaN";
+    return false;
+  }
+  if (std::isinf(value)) {
+    why = "is infinite or out of range ('" + cell + "')";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+RankingMatrix parse_ranking_csv(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t row = 0;
+  std::vector<std::string> header;
+  RankingMatrix matrix;
+  std::vector<double> pos;
+  while (std::getline(in, line)) {
+    ++row;
+    if (trim(line).empty()) continue;
+    auto cells = split_csv(line);
+    if (header.empty()) {
+      header = cells;
+      for (std::size_t c = 0; c < header.size(); ++c)
+        if (header[c].empty())
+          throw RuntimeError(name + ": row " + std::to_string(row) + ", column " +
+                             std::to_string(c + 1) + ": the item name is empty");
+      if (header.size() < 2) throw RuntimeError(name + ": the header names fewer than 2 items");
+      matrix = RankingMatrix(header);
+      continue;
+    }
+    if (cells.size() != header.size())
+      throw RuntimeError(name + ": row " + std::to_string(row) + " has " +
+                         std::to_string(cells.size()) + " cells, the header has " +
+                         std::to_string(header.size()));
+    pos.resize(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      std::string why;
+      if (!parse_number(cells[c], pos[c], why))
+        throw RuntimeError(name + ": row " + std::to_string(row) + ", column " +
+                           std::to_string(c + 1) + " (" + header[c] + ") " + why);
+    }
+    matrix.add_positions(pos);
+  }
+  if (header.empty()) throw RuntimeError(name + " is empty: expected a header row of item names");
+  if (matrix.judges() == 0) throw RuntimeError(name + " has a header but no judge");
+  return matrix;
+}
+
+RankingMatrix read_ranking_csv(const std::string& path) {
+  return parse_ranking_csv(slurp(path), path);
+}
+
+std::vector<double> parse_samples(const std::string& text, const std::string& name) {
+  std::vector<double> out;
+  std::string token;
+  std::size_t line = 1, token_line = 1;
+  auto flush = [&] {
+    if (token.empty()) return;
+    double v = 0;
+    std::string why;
+    if (!parse_number(token, v, why))
+      throw RuntimeError(name + ": value " + std::to_string(out.size() + 1) + " (line " +
+                         std::to_string(token_line) + ") " + why);
+    out.push_back(v);
+    token.clear();
+  };
+  for (char c : text) {
+    if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+      flush();
+      if (c == '\n') ++line;
+    } else {
+      if (token.empty()) token_line = line;
+      token += c;
+    }
+  }
+  flush();
+  if (out.empty()) throw RuntimeError(name + " holds no number");
+  return out;
+}
+
+std::vector<double> read_samples(const std::string& path) {
+  return parse_samples(slurp(path), path);
+}
+
+}  // namespace percept::analysis
