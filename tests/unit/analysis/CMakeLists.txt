@@ -3,3 +3,7 @@ percept_add_test(analysis_ranking_test LABELS unit SOURCES ranking_test.cpp LIBS
 percept_add_test(analysis_reference_test LABELS unit SOURCES reference_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
 percept_add_test(analysis_scaling_test LABELS unit SOURCES scaling_test.cpp LIBS percept_analysis)
+percept_add_test(analysis_stats_cli_test LABELS integration SOURCES stats_cli_test.cpp
+                 LIBS nlohmann_json::nlohmann_json)
+add_dependencies(analysis_stats_cli_test percept)
+percept_add_test(analysis_stability_test LABELS unit SOURCES stability_test.cpp LIBS percept_analysis)

@@ -1,0 +1,140 @@
+// `percept stats`: the JSON keys of DESIGN.md §3, exit codes and error sentences.
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using percept::test::run_percept;
+
+namespace {
+
+class StatsCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("percept-stats-" + std::to_string(rd()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name, const std::string& text) {
+    const auto p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  static json run_json(const std::vector<std::string>& args) {
+    auto a = args;
+    a.push_back("--json");
+    const auto r = run_percept(a);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json::parse(r.out);
+  }
+  fs::path dir_;
+};
+
+const char* ranks = "a,b,c,d\n1,2,3,4\n1,3,2,4\n2,1,3,3\n1,2,4,3\n";
+
+}  // namespace
+
+TEST_F(StatsCli, KendallWKeysAndValues) {
+  const auto j = run_json({"stats", "kendall-w", file("r.csv", ranks)});
+  for (const char* k : {"W", "chi2", "df", "p", "m", "n"}) EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_EQ(j["m"], 4);
+  EXPECT_EQ(j["n"], 4);
+  EXPECT_EQ(j["df"], 3.0);
+  // Rank sums 5, 8, 12.5, 14.5; S = 55.5, ΣT = 6.
+  EXPECT_NEAR(j["W"].get<double>(), 12 * 55.5 / (16 * 60 - 4 * 6), 1e-15);
+  const auto u = run_json({"stats", "kendall-w", file("r.csv", ranks), "--no-tie-correction"});
+  EXPECT_NEAR(u["W"].get<double>(), 12 * 55.5 / (16 * 60), 1e-15);
+}
+
+TEST_F(StatsCli, ThurstoneThesisAndCaseV) {
+  const auto t = run_json({"stats", "thurstone", file("r.csv", ranks), "--method", "thesis"});
+  ASSERT_EQ(t["items"].size(), 4u);
+  EXPECT_EQ(t["items"][0], "a");
+  EXPECT_EQ(t["z"].size(), 4u);
+  EXPECT_NEAR(t["p"][0].get<double>(), (4 - 1.25) / 3, 1e-15);
+  const auto c = run_json({"stats", "thurstone", file("r.csv", ranks), "--method", "case-v",
+                           "--bootstrap", "30", "--seed", "5"});
+  for (const char* k : {"items", "scale", "ci_low", "ci_high"}) EXPECT_TRUE(c.contains(k)) << k;
+  EXPECT_EQ(c["ci_low"].size(), 4u);
+  EXPECT_GT(c["scale"][0].get<double>(), c["scale"][3].get<double>());
+  const auto again = run_json({"stats", "thurstone", file("r.csv", ranks), "--method", "case-v",
+                               "--bootstrap", "30", "--seed", "5"});
+  EXPECT_EQ(c.dump(), again.dump());
+}
+
+TEST_F(StatsCli, MannWhitneyAndWilcoxon) {
+  const auto x = file("x.txt", "1 2 3 4 5\n6 7"), y = file("y.txt", "3,4,8,9,10,11,12.5");
+  const auto m = run_json({"stats", "mann-whitney", x, y});
+  for (const char* k : {"U", "p", "method"}) EXPECT_TRUE(m.contains(k)) << k;
+  EXPECT_EQ(m["U"], 8.0);  // mid-ranks of x: 1 2 3.5 5.5 7 8 9 → R1 = 36, U1 = 36 − 28
+  const auto e = run_json({"stats", "mann-whitney", x, y, "--method", "exact"});
+  EXPECT_EQ(e["method"], "exact-ties");
+  const auto g = run_json({"stats", "mann-whitney", x, y, "--alternative", "less", "--method",
+                           "asymptotic", "--no-continuity"});
+  EXPECT_EQ(g["method"], "asymptotic");
+  EXPECT_LT(g["p"].get<double>(), 0.05);
+  const auto w = run_json({"stats", "wilcoxon", x, y});
+  for (const char* k : {"statistic", "p", "method"}) EXPECT_TRUE(w.contains(k)) << k;
+}
+
+TEST_F(StatsCli, ShapiroPearsonKendallTau) {
+  const auto x = file("x.txt", "2.1 3.4 1.9 5.6 4.4 3.3 2.8 4.9");
+  const auto y = file("y.txt", "1 2 1.5 4 3.5 2.5 2 3.9");
+  const auto s = run_json({"stats", "shapiro", x});
+  EXPECT_TRUE(s.contains("W"));
+  EXPECT_TRUE(s.contains("p"));
+  const auto p = run_json({"stats", "pearson", x, y});
+  for (const char* k : {"r", "p", "slope", "intercept", "r2"}) EXPECT_TRUE(p.contains(k)) << k;
+  EXPECT_NEAR(p["r2"].get<double>(), p["r"].get<double>() * p["r"].get<double>(), 1e-12);
+  const auto t = run_json({"stats", "kendall-tau", x, y, "--method", "asymptotic"});
+  EXPECT_TRUE(t.contains("tau"));
+  EXPECT_TRUE(t.contains("p"));
+}
+
+TEST_F(StatsCli, ConstantPearsonIsNullWithWarning) {
+  const auto j = run_json({"stats", "pearson", file("c.txt", "3 3 3 3"), file("y.txt", "1 2 3 4")});
+  EXPECT_TRUE(j["r"].is_null());
+  EXPECT_TRUE(j["p"].is_null());
+  ASSERT_TRUE(j["warnings"].is_array());
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("constant"), std::string::npos);
+}
+
+TEST_F(StatsCli, BadInputNamesRowAndColumn) {
+  struct Case {
+    const char* text;
+    const char* expect;
+  };
+  for (const Case& c : {Case{"a,b,c\n1,2,3\n1,,2\n", "row 3, column 2"},
+                        Case{"a,b,c\n1,2,3\n1,nan,2\n", "row 3, column 2 (b) is NaN"},
+                        Case{"a,b,c\n1,2,inf\n", "row 2, column 3 (c) is infinite"},
+                        Case{"a,b,c\n1,2,3\n1,2\n", "row 3 has 2 cells"},
+                        Case{"a,b,c\n1,x,3\n", "is not a number"}}) {
+    const auto r = run_percept({"stats", "kendall-w", file("bad.csv", c.text)});
+    EXPECT_EQ(r.exit_code, 1) << c.text;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+  }
+  const auto all_tied = run_percept({"stats", "kendall-w", file("t.csv", "a,b\n1,1\n2,2\n")});
+  EXPECT_EQ(all_tied.exit_code, 1);
+  EXPECT_NE(all_tied.err.find("every judge tied every item"), std::string::npos);
+  const auto nan = run_percept({"stats", "shapiro", file("n.txt", "1 2 NaN 4")});
+  EXPECT_EQ(nan.exit_code, 1);
+  EXPECT_NE(nan.err.find("value 3"), std::string::npos) << nan.err;
+  const auto small = run_percept({"stats", "shapiro", file("s.txt", "1 2")});
+  EXPECT_NE(small.err.find("between 3 and 5000"), std::string::npos) << small.err;
+}
+
+TEST_F(StatsCli, UsageErrorsExitTwo) {
+  const auto x = file("x.txt", "1 2 3");
+  EXPECT_EQ(run_percept({"stats", "mann-whitney", x, x, "--alternative", "bigger"}).exit_code, 2);
+  EXPECT_EQ(run_percept({"stats", "thurstone", file("r.csv", ranks), "--method", "x"}).exit_code,
+            2);
+  EXPECT_EQ(run_percept({"stats", "kendall-w"}).exit_code, 2);
+  EXPECT_EQ(run_percept({"stats", "kendall-w", "--help"}).exit_code, 0);
+}
