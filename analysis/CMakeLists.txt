@@ -10,7 +10,12 @@ add_library(percept_analysis
   src/case_v.cpp
   src/pairwise.cpp
   src/input.cpp
+  src/responses.cpp
+  src/study.cpp
+  src/svg.cpp
+  src/report.cpp
   cli/stats_commands.cpp
+  cli/analyze_command.cpp
   cli/register.cpp)
 target_include_directories(percept_analysis PUBLIC include)
-target_link_libraries(percept_analysis PUBLIC percept_core PRIVATE percept_warnings Boost::headers Eigen3::Eigen Threads::Threads)
+target_link_libraries(percept_analysis PUBLIC percept_core nlohmann_json::nlohmann_json PRIVATE percept_warnings Boost::headers Eigen3::Eigen Threads::Threads)

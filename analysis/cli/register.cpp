@@ -8,7 +8,7 @@ void register_analyze_command(CLI::App& app);  // analyze_command.cpp
 
 void register_commands(CLI::App& app) {
   register_stats_command(app);
-  cli::add_unbuilt_verb(app, "analyze", "Analyse a responses export into tables and a report", 3);
+  register_analyze_command(app);
 }
 
 }  // namespace percept::analysis

@@ -7,3 +7,6 @@ percept_add_test(analysis_stats_cli_test LABELS integration SOURCES stats_cli_te
                  LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_stats_cli_test percept)
 percept_add_test(analysis_stability_test LABELS unit SOURCES stability_test.cpp LIBS percept_analysis)
+percept_add_test(analysis_analyze_cli_test LABELS integration SOURCES analyze_cli_test.cpp
+                 LIBS percept_analysis nlohmann_json::nlohmann_json)
+add_dependencies(analysis_analyze_cli_test percept)

@@ -1,0 +1,40 @@
+#pragma once
+// The responses export (docs/formats.md, "percept-responses/1", JSON Lines: one participant per
+// line) and the stimulus manifest, as read by `percept analyze`.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace percept::analysis {
+
+struct Trial {
+  std::string task, type, criterion, trial_id;
+  int position = 0;  // 1-based place of the task in the participant's sequence
+  std::vector<std::vector<std::string>> ranking;  // groups of tied item ids, first = position 1
+  std::optional<double> client_ms, server_ms;
+};
+
+struct Participant {
+  std::string id, status, condition;
+  std::vector<std::string> task_order;
+  std::vector<Trial> trials;
+  // criteria[item][name] = used (booleans only; free text is kept in criteria_text)
+  std::map<std::string, std::map<std::string, bool>> criteria;
+  std::map<std::string, std::string> criteria_text;
+  nlohmann::json questionnaire;
+};
+
+// Reads every line; a malformed line is a RuntimeError naming the file and line.
+std::vector<Participant> read_responses(const std::string& path);
+std::vector<Participant> parse_responses(const std::string& text, const std::string& name);
+
+struct ManifestItem {
+  std::string id, label, group, kind;
+};
+// Items of a manifest.json by id (readers ignore what they do not know).
+std::map<std::string, ManifestItem> read_manifest(const std::string& path);
+
+}  // namespace percept::analysis

@@ -1,0 +1,43 @@
+#pragma once
+// Study-level analysis (`percept analyze`): per task, the statistics of thesis chapters 10-11
+// gathered into one JSON document ("percept-analysis/1"), then written as results.json, CSV
+// tables and report.html with SVG figures.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "percept/analysis/pairwise.hpp"
+#include "percept/analysis/responses.hpp"
+
+namespace percept::analysis {
+
+// metrics.csv: a header `item,<metric>,...`; one row per item id; empty cells are missing.
+struct MetricTable {
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> values;  // item → one value per metric (NaN missing)
+};
+MetricTable read_metrics_csv(const std::string& path);
+
+struct StudyOptions {
+  double alpha = 0.05;
+  bool holm = false;
+  PairTest pair_test = PairTest::rank_sum;  // which test draws the similarity groups
+  std::size_t bootstrap = 200;
+  std::uint64_t seed = 1;
+  bool all_participants = false;  // include `active` and `abandoned` participants
+};
+
+nlohmann::json analyze_study(const std::vector<Participant>& participants,
+                             const std::map<std::string, ManifestItem>& manifest,
+                             const MetricTable& metrics, const StudyOptions& options);
+
+// Writes results.json, the CSV tables and report.html into `dir` (created if needed); returns
+// the paths written.
+std::vector<std::string> write_study_outputs(const nlohmann::json& results, const std::string& dir);
+// The report alone (self-contained HTML with inline SVG).
+std::string render_report_html(const nlohmann::json& results);
+
+}  // namespace percept::analysis

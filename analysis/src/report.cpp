@@ -1,0 +1,485 @@
+// results.json → CSV tables and report.html (figures of thesis chapter 10 as inline SVG).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "percept/analysis/study.hpp"
+#include "percept/core/errors.hpp"
+#include "percept/core/json_output.hpp"
+#include "svg.hpp"
+
+namespace percept::analysis {
+namespace {
+
+using nlohmann::json;
+using svg::escape;
+
+double d(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
+
+std::string f(const json& v, int digits = 4) {
+  if (!v.is_number()) return "–";
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) return "–";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+  return buf;
+}
+
+std::string f_p(const json& w) {
+  if (w.contains("p") && w["p"].is_number() && w["p"].get<double>() == 0 && w.contains("log10_p") &&
+      w["log10_p"].is_number())
+    return "10<sup>" + f(w["log10_p"], 5) + "</sup>";
+  return w.contains("p") ? f(w["p"]) : "–";
+}
+
+// CSV cell: quoted when needed; cells that a spreadsheet would run as a formula are prefixed.
+std::string cell(const std::string& s) {
+  std::string v = s;
+  if (!v.empty() && (v[0] == '=' || v[0] == '+' || v[0] == '-' || v[0] == '@') &&
+      !(v.size() > 1 && (std::isdigit(static_cast<unsigned char>(v[1])) || v[1] == '.')))
+    v = "'" + v;
+  if (v.find_first_of(",\"\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+std::string cell(const json& v) {
+  if (v.is_string()) return cell(v.get<std::string>());
+  if (v.is_null()) return "";
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) return "";
+  return v.dump();
+}
+
+class Csv {
+ public:
+  explicit Csv(std::vector<std::string> header) : cols_(header.size()) { row(header); }
+  template <typename... T>
+  void add(const T&... v) {
+    std::vector<std::string> r{cell(json(v))...};
+    row(r);
+  }
+  std::string str() const { return out_.str(); }
+
+ private:
+  void row(const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) out_ << (i ? "," : "") << cells[i];
+    out_ << "\n";
+  }
+  std::size_t cols_;
+  std::ostringstream out_;
+};
+
+std::string label_of(const json& task, const std::string& id) {
+  const auto& items = task["items"];
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i] == id) return task["labels"][i].get<std::string>();
+  return id;
+}
+
+std::size_t index_of(const json& task, const std::string& id) {
+  const auto& items = task["items"];
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i] == id) return i;
+  return 0;
+}
+
+// Fig. 10.2: the interval scale of thesis z-scores (labels above, rotated as in the thesis) and
+// the similarity groups below it as dashed frames, one row per group.
+std::string figure_scale(const json& t) {
+  const auto& z = t["thesis"]["z"];
+  double lo = 0, hi = 0;
+  for (const auto& v : z)
+    if (v.is_number()) {
+      lo = std::min(lo, d(v));
+      hi = std::max(hi, d(v));
+    }
+  const auto& groups = t["similarity_groups"];
+  const double rows = static_cast<double>(groups.size());
+  const double row_px = 16, top_px = 160;
+  svg::Plot p(760, top_px + 40 + row_px * (rows + 1.5), 40, 110, top_px, 40);
+  p.x_range(lo - 0.15, hi + 0.15);
+  p.y_range(-rows - 1, 0.5);
+  p.title("Interval scale (thesis z-scores, eq. 10.3) and similarity groups");
+  p.x_axis("z-score (higher = ranked first, i.e. less distorted)", true);
+  p.line(lo - 0.1, 0, hi + 0.1, 0, "#333", 1.5);
+  // Items closer than a label's height share one label ("a, b, c").
+  std::vector<std::pair<double, std::string>> pts;
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (z[i].is_number()) pts.emplace_back(d(z[i]), t["labels"][i].get<std::string>());
+  std::sort(pts.begin(), pts.end());
+  for (std::size_t k = 0; k < pts.size();) {
+    std::size_t e = k + 1;
+    std::string label = pts[k].second;
+    while (e < pts.size() && p.X(pts[e].first) - p.X(pts[k].first) < 11)
+      label += ", " + pts[e++].second;
+    for (std::size_t j = k; j < e; ++j)
+      p.point(pts[j].first, 0, svg::color(0), 4.5, pts[j].second + ": z = " + f(pts[j].first));
+    p.text(p.X(pts[k].first) + 2, p.Y(0) - 9, label, "start", 10.5, -50);
+    k = e;
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    double a = 1e300, b = -1e300;
+    for (const auto& id : groups[g]) {
+      const double v = d(z[index_of(t, id.get<std::string>())]);
+      a = std::min(a, v);
+      b = std::max(b, v);
+    }
+    const double y = -1.0 - static_cast<double>(g), pad = 0.025 * (hi - lo + 0.3);
+    p.rect(a - pad, y - 0.35, b + pad, y + 0.35, "rgba(0,114,178,0.10)", "#0072B2", "4 3");
+    const std::size_t size = groups[g].size();
+    p.text(p.X(b + pad) + 4, p.Y(y) + 4, std::to_string(size) + (size == 1 ? " item" : " items"),
+           "start", 9.5);
+  }
+  return p.str();
+}
+
+// Case V scale with bootstrap intervals, items sorted by scale.
+std::string figure_case_v(const json& t) {
+  const auto& cv = t["case_v"];
+  const std::size_t n = cv["scale"].size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](auto a, auto b) { return d(cv["scale"][a]) > d(cv["scale"][b]); });
+  double lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = std::min({lo, d(cv["scale"][i]), cv["ci_low"].empty() ? 0.0 : d(cv["ci_low"][i])});
+    hi = std::max({hi, d(cv["scale"][i]), cv["ci_high"].empty() ? 0.0 : d(cv["ci_high"][i])});
+  }
+  svg::Plot p(760, 60 + 22 * static_cast<double>(n), 150, 20, 28, 40);
+  p.x_range(lo - 0.2, hi + 0.2);
+  p.y_range(-0.5, static_cast<double>(n) - 0.5);
+  p.title("Thurstone Case V (JOD, " + std::to_string(cv["bootstrap"].get<std::size_t>()) +
+          " bootstrap samples, 95 % intervals)");
+  p.x_axis("JOD (1 JOD = 75 % preference)", true);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = order[k];
+    const double y = static_cast<double>(n - 1 - k);
+    if (!cv["ci_low"].empty()) {
+      p.line(d(cv["ci_low"][i]), y, d(cv["ci_high"][i]), y, "#555", 1.5);
+      p.line(d(cv["ci_low"][i]), y - 0.2, d(cv["ci_low"][i]), y + 0.2, "#555", 1.5);
+      p.line(d(cv["ci_high"][i]), y - 0.2, d(cv["ci_high"][i]), y + 0.2, "#555", 1.5);
+    }
+    p.point(d(cv["scale"][i]), y, svg::color(3), 4.5);
+    p.text(p.left() - 8, p.Y(y) + 4, t["labels"][i].get<std::string>(), "end", 11);
+  }
+  return p.str();
+}
+
+// Fig. 10.4: box plots of the ranks per item, in scale order.
+std::string figure_rank_boxes(const json& t) {
+  const auto& order = t["scale_order"];
+  const std::size_t n = order.size();
+  svg::Plot p(760, 300, 50, 16, 28, 90);
+  p.x_range_categories(n);
+  p.y_range(static_cast<double>(n) + 0.5, 0.5);  // rank 1 on top
+  p.title("Ranks per item (box: quartiles, type 7; whiskers: min and max)");
+  p.y_axis("rank (1 = first)");
+  std::vector<std::string> labels;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = index_of(t, order[k].get<std::string>());
+    const auto& r = t["item_summary"][i]["ranks"];
+    p.box(static_cast<double>(k), 0.5, d(r["min"]), d(r["q1"]), d(r["median"]), d(r["q3"]),
+          d(r["max"]), "#cfe3f3");
+    p.point(static_cast<double>(k), d(t["item_summary"][i]["mean_rank"]), svg::color(3), 3,
+            "mean rank");
+    labels.push_back(t["labels"][i].get<std::string>());
+  }
+  p.x_categories(labels, "");
+  return p.str();
+}
+
+// Fig. 10.5: normal Q-Q plot of the proportions.
+std::string figure_qq(const json& t) {
+  const auto& qq = t["qq"];
+  svg::Plot p(370, 300);
+  double lo = 1e300, hi = -1e300, ylo = 1e300, yhi = -1e300;
+  for (std::size_t i = 0; i < qq["sample"].size(); ++i) {
+    lo = std::min(lo, d(qq["theoretical"][i]));
+    hi = std::max(hi, d(qq["theoretical"][i]));
+    ylo = std::min(ylo, d(qq["sample"][i]));
+    yhi = std::max(yhi, d(qq["sample"][i]));
+  }
+  const double pad = 0.05 * (yhi - ylo + 1e-9);
+  p.x_range(lo - 0.2, hi + 0.2);
+  p.y_range(ylo - pad, yhi + pad);
+  std::string title = "Normal Q-Q plot of the proportions";
+  p.title(title);
+  p.x_axis("theoretical quantiles", true);
+  p.y_axis("proportion p (eq. 10.2)");
+  const double a = d(qq["intercept"]), b = d(qq["slope"]);
+  {
+    // Reference line, clipped to the plotted y range.
+    double xa = lo - 0.2, xb = hi + 0.2;
+    if (b != 0 && std::isfinite(b)) {
+      const double y0 = ylo - pad, y1 = yhi + pad;
+      const double ca = (std::min(y0, y1) - a) / b, cb = (std::max(y0, y1) - a) / b;
+      xa = std::max(xa, std::min(ca, cb));
+      xb = std::min(xb, std::max(ca, cb));
+    }
+    if (xb > xa) p.line(xa, a + b * xa, xb, a + b * xb, "#D55E00", 1.2, "5 3");
+  }
+  for (std::size_t i = 0; i < qq["sample"].size(); ++i)
+    p.point(d(qq["theoretical"][i]), d(qq["sample"][i]), svg::color(0), 3.5);
+  if (t.contains("shapiro_proportions") && t["shapiro_proportions"].contains("W"))
+    p.text(p.right_edge() - 4, p.bottom_edge() - 8,
+           "Shapiro-Wilk W = " + f(t["shapiro_proportions"]["W"]) +
+               ", p = " + f(t["shapiro_proportions"]["p"]),
+           "end", 10.5);
+  return p.str();
+}
+
+// Fig. 10.3: durations per presentation order.
+std::string figure_durations(const json& t) {
+  if (!t.contains("durations") || !t["durations"].contains("by_position")) return "";
+  const auto& by = t["durations"]["by_position"];
+  std::vector<std::string> labels;
+  double hi = 0;
+  for (const auto& [pos, v] : by.items()) {
+    labels.push_back("position " + pos + " (n=" + std::to_string(v["n"].get<int>()) + ")");
+    hi = std::max(hi, d(v["seconds"]["max"]));
+  }
+  svg::Plot p(370, 300);
+  p.x_range_categories(labels.size());
+  p.y_range(0, hi * 1.05 + 1e-9);
+  p.title("Ranking duration by presentation order");
+  p.y_axis("seconds");
+  std::size_t k = 0;
+  for (const auto& [pos, v] : by.items()) {
+    const auto& s = v["seconds"];
+    p.box(static_cast<double>(k), 0.45, d(s["min"]), d(s["q1"]), d(s["median"]), d(s["q3"]),
+          d(s["max"]), k == 0 ? "#cfe3f3" : "#f6dcc4");
+    ++k;
+  }
+  p.x_categories(labels, "");
+  if (t["durations"].contains("order_test"))
+    p.text(p.left() + 6, p.top() + 12, "Mann-Whitney p = " + f(t["durations"]["order_test"]["p"]),
+           "start", 10.5);
+  return p.str();
+}
+
+// Fig. 10.6: relative frequency of each criterion per item and overall.
+std::string figure_criteria(const json& t) {
+  if (!t.contains("criteria")) return "";
+  const auto& c = t["criteria"];
+  const auto& names = c["names"];
+  const std::size_t n = t["items"].size(), k = names.size();
+  svg::Plot p(760, 300, 50, 130, 28, 90);
+  p.x_range_categories(n + 1);
+  p.y_range(0, 1);
+  p.title("Criteria used (share of answers per item, and over the task)");
+  p.y_axis("relative frequency");
+  std::vector<std::string> labels;
+  const double w = 0.8 / static_cast<double>(std::max<std::size_t>(k, 1));
+  for (std::size_t i = 0; i <= n; ++i) {
+    const bool overall = i == n;
+    const json& row = overall ? c["overall"] : c["per_item"][t["items"][i].get<std::string>()];
+    labels.push_back(overall ? "all items" : t["labels"][i].get<std::string>());
+    for (std::size_t j = 0; j < k; ++j) {
+      const double v = d(row[names[j].get<std::string>()]);
+      if (!std::isfinite(v)) continue;
+      const double x = static_cast<double>(i) - 0.4 + w * static_cast<double>(j);
+      p.rect(x, 0, x + w * 0.9, v, svg::color(j));
+    }
+  }
+  p.x_categories(labels, "");
+  for (std::size_t j = 0; j < k; ++j) {
+    const double y = p.top() + 10 + 16 * static_cast<double>(j);
+    p.raw("<rect x=\"" + svg::num(p.right_edge() + 12) + "\" y=\"" + svg::num(y - 9) +
+          "\" width=\"10\" height=\"10\" fill=\"" + svg::color(j) + "\"/>");
+    p.text(p.right_edge() + 26, y, names[j].get<std::string>(), "start", 11);
+  }
+  return p.str();
+}
+
+// Fig. 10.8: a metric against the z-scores with the regression line.
+std::string figure_correlation(const json& t, const json& c) {
+  svg::Plot p(370, 300);
+  double lo = 1e300, hi = -1e300, ylo = 1e300, yhi = -1e300;
+  for (std::size_t i = 0; i < c["x"].size(); ++i) {
+    lo = std::min(lo, d(c["x"][i]));
+    hi = std::max(hi, d(c["x"][i]));
+    ylo = std::min(ylo, d(c["z"][i]));
+    yhi = std::max(yhi, d(c["z"][i]));
+  }
+  const double px = 0.06 * (hi - lo + 1e-12), py = 0.1 * (yhi - ylo + 1e-12);
+  p.x_range(lo - px, hi + px);
+  p.y_range(ylo - py, yhi + py);
+  p.title(c["metric"].get<std::string>() + " vs z-score");
+  p.x_axis(c["metric"].get<std::string>(), true);
+  p.y_axis("z-score");
+  if (c["slope"].is_number())
+    p.line(lo - px, d(c["intercept"]) + d(c["slope"]) * (lo - px), hi + px,
+           d(c["intercept"]) + d(c["slope"]) * (hi + px), "#D55E00", 1.2);
+  for (std::size_t i = 0; i < c["x"].size(); ++i)
+    p.point(d(c["x"][i]), d(c["z"][i]), svg::color(0), 3.5,
+            label_of(t, c["items"][i].get<std::string>()));
+  p.text(p.left() + 6, p.top() + 12,
+         "r = " + f(c["r"]) + ", r² = " + f(c["r2"]) + ", p = " + f(c["p"]), "start", 10.5);
+  return p.str();
+}
+
+std::string w_row(const std::string& name, const json& w) {
+  if (w.contains("error"))
+    return "<tr><td>" + escape(name) + "</td><td>" + std::to_string(w["m"].get<int>()) +
+           "</td><td colspan=\"5\">" + escape(w["error"].get<std::string>()) + "</td></tr>";
+  return "<tr><td>" + escape(name) + "</td><td>" + f(w["m"]) + "</td><td>" + f(w["W"], 3) +
+         "</td><td>" + f(w["W_uncorrected"], 3) + "</td><td>" + f(w["chi2"], 5) + "</td><td>" +
+         f(w["df"]) + "</td><td>" + f_p(w) + "</td></tr>";
+}
+
+}  // namespace
+
+std::string render_report_html(const json& r) {
+  std::ostringstream h;
+  h << "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
+       "<title>Percept analysis</title><style>"
+       "body{font-family:sans-serif;max-width:1000px;margin:24px auto;color:#222;padding:0 12px}"
+       "table{border-collapse:collapse;margin:8px 0 16px}td,th{border:1px solid #ccc;"
+       "padding:3px 8px;text-align:right;font-size:13px}th{background:#f2f2f2}"
+       "td:first-child,th:first-child{text-align:left}.figs{display:flex;flex-wrap:wrap;gap:12px}"
+       "h2{border-bottom:2px solid #0072B2;padding-bottom:4px}.note{color:#555;font-size:13px}"
+       "</style></head><body>";
+  const auto& o = r["options"];
+  h << "<h1>Percept: analysis of the rankings</h1><p class=\"note\">"
+    << r["participants"]["included"] << " of " << r["participants"]["total"]
+    << " participants included" << (o["all_participants"].get<bool>() ? "" : " (completed only)")
+    << ". Similarity groups and pairwise tests: "
+    << (o["groups_test"] == "rank-sum"
+            ? "Wilcoxon rank-sum (Mann-Whitney U) on the rank columns, as in the thesis"
+            : "Wilcoxon signed-rank on the per-judge rank differences (paired)")
+    << ", α = " << f(o["alpha"]) << (o["holm"].get<bool>() ? ", Holm-corrected" : ", uncorrected")
+    << ". Both tests are in <code>pairwise.csv</code>. Quartiles are R's type 7.</p>";
+  for (const auto& t : r["tasks"]) {
+    const std::string task = t["task"].get<std::string>();
+    h << "<h2>Task " << escape(task) << "</h2><p class=\"note\">" << t["judges"] << " judges, "
+      << t["items"].size() << " items.</p>";
+    h << "<h3>Concordance (Table 10.1)</h3><table><tr><th>set</th><th>judges</th><th>W</th>"
+         "<th>W (no tie corr.)</th><th>χ²</th><th>df</th><th>p</th></tr>";
+    h << w_row("merged", t["kendall_w"]["merged"]);
+    if (t["kendall_w"].contains("by_position"))
+      for (const auto& [pos, w] : t["kendall_w"]["by_position"].items())
+        h << w_row("presented at position " + pos, w);
+    h << "</table>";
+    if (!t.contains("thesis")) continue;
+    h << "<h3>Interval scale (Fig. 10.2, Table 10.2)</h3><p class=\"note\">Dashed frames: "
+         "similarity groups, the maximal runs of consecutive items (in the order of the scale) "
+         "whose every pair is not significantly different.</p>"
+      << figure_scale(t);
+    h << "<table><tr><th>item</th><th>mean rank</th><th>p (10.2)</th><th>z (10.3)</th>"
+         "<th>Case V (JOD)</th><th>95 % interval</th></tr>";
+    for (const auto& idj : t["scale_order"]) {
+      const std::size_t i = index_of(t, idj.get<std::string>());
+      const auto& cv = t["case_v"];
+      h << "<tr><td>" << escape(t["labels"][i].get<std::string>()) << "</td><td>"
+        << f(t["thesis"]["mean_rank"][i]) << "</td><td>" << f(t["thesis"]["p"][i]) << "</td><td>"
+        << f(t["thesis"]["z"][i]) << "</td><td>" << f(cv["scale"][i]) << "</td><td>"
+        << (cv["ci_low"].empty() ? "–" : f(cv["ci_low"][i]) + " … " + f(cv["ci_high"][i]))
+        << "</td></tr>";
+    }
+    h << "</table>" << figure_case_v(t);
+    h << "<h3>Ranks, normality and durations (Fig. 10.3–10.5)</h3>" << figure_rank_boxes(t)
+      << "<div class=\"figs\">" << figure_qq(t) << figure_durations(t) << "</div>";
+    if (t.contains("criteria")) h << "<h3>Criteria (Fig. 10.6)</h3>" << figure_criteria(t);
+    if (!t["correlations"].empty()) {
+      h << "<h3>Correlation with the metrics (Table 10.3, Fig. 10.8)</h3><table><tr>"
+           "<th>metric</th><th>n</th><th>Pearson r</th><th>p</th><th>slope</th>"
+           "<th>intercept</th><th>r²</th></tr>";
+      for (const auto& c : t["correlations"])
+        h << "<tr><td>" << escape(c["metric"].get<std::string>()) << "</td><td>" << c["n"]
+          << "</td><td>" << f(c["r"]) << "</td><td>" << f(c["p"]) << "</td><td>" << f(c["slope"])
+          << "</td><td>" << f(c["intercept"]) << "</td><td>" << f(c["r2"]) << "</td></tr>";
+      h << "</table><div class=\"figs\">";
+      for (const auto& c : t["correlations"]) h << figure_correlation(t, c);
+      h << "</div>";
+    }
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+std::vector<std::string> write_study_outputs(const json& results, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw RuntimeError("cannot create the output folder '" + dir + "': " + ec.message());
+  std::vector<std::string> written;
+  auto write = [&](const std::string& name, const std::string& text) {
+    const auto path = (fs::path(dir) / name).string();
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    if (!out) throw RuntimeError("cannot write '" + path + "'");
+    written.push_back(path);
+  };
+  json clean = results;
+  json_output::sanitize(clean);
+  write("results.json", clean.dump(1) + "\n");
+
+  Csv w({"task", "set", "judges", "W", "W_uncorrected", "chi2", "df", "p", "log10_p"});
+  Csv scale({"task", "item", "label", "group", "mean_rank", "p", "z", "case_v_jod", "case_v_ci_low",
+             "case_v_ci_high", "case_v_z"});
+  Csv pairs({"task", "test", "a", "b", "statistic", "p", "p_adjusted", "significant", "method"});
+  Csv groups({"task", "group", "items"});
+  Csv freq({"task", "item", "rank", "frequency"});
+  Csv dur({"task", "position", "n", "mean_s", "min", "q1", "median", "q3", "max"});
+  Csv crit({"task", "item", "criterion", "share"});
+  Csv cor({"task", "metric", "n", "r", "p", "slope", "intercept", "r2"});
+  for (const auto& t : clean["tasks"]) {
+    const auto& task = t["task"];
+    auto wrow = [&](const std::string& set, const json& x) {
+      w.add(task, set, x["m"], x.value("W", json()), x.value("W_uncorrected", json()),
+            x.value("chi2", json()), x.value("df", json()), x.value("p", json()),
+            x.value("log10_p", json()));
+    };
+    wrow("merged", t["kendall_w"]["merged"]);
+    if (t["kendall_w"].contains("by_position"))
+      for (const auto& [pos, x] : t["kendall_w"]["by_position"].items()) wrow("position " + pos, x);
+    if (!t.contains("thesis")) continue;
+    for (std::size_t i = 0; i < t["items"].size(); ++i) {
+      const auto& cv = t["case_v"];
+      scale.add(task, t["items"][i], t["labels"][i], t["groups"][i], t["thesis"]["mean_rank"][i],
+                t["thesis"]["p"][i], t["thesis"]["z"][i], cv["scale"][i],
+                cv["ci_low"].empty() ? json() : cv["ci_low"][i],
+                cv["ci_high"].empty() ? json() : cv["ci_high"][i], cv["scale_z"][i]);
+      const auto& fr = t["item_summary"][i]["frequency"];
+      for (std::size_t k = 0; k < fr.size(); ++k) freq.add(task, t["items"][i], k + 1, fr[k]);
+    }
+    for (const char* test : {"rank_sum", "signed_rank"})
+      for (const auto& c : t["pairwise"][test])
+        pairs.add(task, test, c["a"], c["b"], c["statistic"], c["p"], c["p_adjusted"],
+                  c["significant"], c["method"]);
+    for (std::size_t g = 0; g < t["similarity_groups"].size(); ++g) {
+      std::string ids;
+      for (const auto& id : t["similarity_groups"][g]) {
+        if (!ids.empty()) ids += ' ';
+        ids += id.get<std::string>();
+      }
+      groups.add(task, g + 1, ids);
+    }
+    if (t["durations"].contains("by_position"))
+      for (const auto& [pos, v] : t["durations"]["by_position"].items())
+        dur.add(task, pos, v["n"], v["mean_s"], v["seconds"]["min"], v["seconds"]["q1"],
+                v["seconds"]["median"], v["seconds"]["q3"], v["seconds"]["max"]);
+    if (t.contains("criteria"))
+      for (const auto& [item, row] : t["criteria"]["per_item"].items())
+        for (const auto& [name, share] : row.items()) crit.add(task, item, name, share);
+    for (const auto& c : t["correlations"])
+      cor.add(task, c["metric"], c["n"], c["r"], c["p"], c["slope"], c["intercept"], c["r2"]);
+  }
+  write("kendall_w.csv", w.str());
+  write("scale.csv", scale.str());
+  write("pairwise.csv", pairs.str());
+  write("similarity_groups.csv", groups.str());
+  write("rank_frequency.csv", freq.str());
+  write("durations.csv", dur.str());
+  write("criteria.csv", crit.str());
+  write("correlations.csv", cor.str());
+  write("report.html", render_report_html(clean));
+  return written;
+}
+
+}  // namespace percept::analysis

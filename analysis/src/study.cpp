@@ -1,0 +1,368 @@
+#include "percept/analysis/study.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "percept/analysis/case_v.hpp"
+#include "percept/analysis/correlation.hpp"
+#include "percept/analysis/input.hpp"
+#include "percept/analysis/normality.hpp"
+#include "percept/analysis/ranking.hpp"
+#include "percept/core/errors.hpp"
+
+namespace percept::analysis {
+namespace {
+
+using nlohmann::json;
+
+json w_json(const KendallW& w, const KendallW& u) {
+  return {{"W", w.W}, {"W_uncorrected", u.W}, {"chi2", w.chi2}, {"df", w.df},
+          {"p", w.p}, {"log10_p", w.log10_p}, {"m", w.m},       {"n", w.n}};
+}
+
+json five_json(const FiveNumber& f) {
+  return {{"min", f.min}, {"q1", f.q1}, {"median", f.median}, {"q3", f.q3}, {"max", f.max}};
+}
+
+// Kendall's W of a subset of judges, or the reason it is undefined.
+json w_of(const RankingMatrix& m) {
+  try {
+    return w_json(kendall_w(m, true), kendall_w(m, false));
+  } catch (const RuntimeError& e) {
+    return {{"error", e.what()}, {"m", m.judges()}};
+  }
+}
+
+struct TaskData {
+  std::string task;
+  std::vector<std::string> items;  // sorted ids
+  std::vector<std::vector<std::vector<std::string>>> rankings;
+  std::vector<int> positions;
+  std::vector<std::string> participants;
+  std::vector<double> durations_s;  // NaN when absent
+};
+
+json pairwise_json(const std::vector<PairComparison>& pairs, const std::vector<std::string>& ids) {
+  json out = json::array();
+  for (const auto& c : pairs)
+    out.push_back({{"a", ids[c.a]},
+                   {"b", ids[c.b]},
+                   {"statistic", c.statistic},
+                   {"p", c.p},
+                   {"log10_p", c.log10_p},
+                   {"p_adjusted", c.p_adjusted},
+                   {"significant", c.significant},
+                   {"method", c.method}});
+  return out;
+}
+
+json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& manifest,
+                  const MetricTable& metrics, const std::vector<Participant>& participants,
+                  const StudyOptions& o) {
+  const std::size_t n = t.items.size();
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < n; ++i) index[t.items[i]] = i;
+  RankingMatrix m(t.items);
+  for (std::size_t k = 0; k < t.rankings.size(); ++k) {
+    std::vector<std::vector<std::size_t>> groups;
+    for (const auto& g : t.rankings[k]) {
+      groups.emplace_back();
+      for (const auto& id : g) {
+        const auto it = index.find(id);
+        if (it == index.end())
+          throw RuntimeError("participant " + t.participants[k] + ", task " + t.task +
+                             ": unknown item '" + id + "'");
+        groups.back().push_back(it->second);
+      }
+    }
+    try {
+      m.add_groups(groups);
+    } catch (const RuntimeError& e) {
+      throw RuntimeError("participant " + t.participants[k] + ", task " + t.task + ": " + e.what());
+    }
+  }
+  json out;
+  out["task"] = t.task;
+  out["items"] = t.items;
+  std::vector<std::string> labels, groups;
+  for (const auto& id : t.items) {
+    const auto it = manifest.find(id);
+    labels.push_back(it != manifest.end() ? it->second.label : id);
+    groups.push_back(it != manifest.end() ? it->second.group : "");
+  }
+  out["labels"] = labels;
+  out["groups"] = groups;
+  out["judges"] = m.judges();
+
+  // Concordance, merged and per presentation order (Table 10.1).
+  out["kendall_w"]["merged"] = w_of(m);
+  std::set<int> positions(t.positions.begin(), t.positions.end());
+  for (int pos : positions) {
+    std::vector<std::size_t> sel;
+    for (std::size_t k = 0; k < t.positions.size(); ++k)
+      if (t.positions[k] == pos) sel.push_back(k);
+    out["kendall_w"]["by_position"][std::to_string(pos)] = w_of(m.select_judges(sel));
+  }
+  if (n < 2) return out;
+
+  const auto summary = summarize_items(m);
+  json items = json::array();
+  for (const auto& s : summary)
+    items.push_back({{"id", s.item},
+                     {"mean_rank", s.mean_rank},
+                     {"ranks", five_json(s.ranks)},
+                     {"frequency", s.frequency}});
+  out["item_summary"] = items;
+
+  const auto thesis = thurstone_thesis(m);
+  out["thesis"] = {{"p", thesis.p}, {"z", thesis.z}, {"mean_rank", thesis.mean_rank}};
+  CaseVOptions cv;
+  cv.bootstrap = o.bootstrap;
+  cv.seed = o.seed;
+  const auto c = thurstone_case_v(m, cv);
+  out["case_v"] = {{"scale", c.scale_jod},     {"ci_low", c.ci_low_jod},
+                   {"ci_high", c.ci_high_jod}, {"scale_z", c.scale_z},
+                   {"units", "JOD"},           {"bootstrap", c.bootstrap},
+                   {"seed", c.seed},           {"prior_weight", cv.prior_weight}};
+
+  // Normality of the proportions (Fig. 10.5 and its Shapiro–Wilk test).
+  if (n >= 3) {
+    try {
+      const auto sw = shapiro_wilk(thesis.p);
+      out["shapiro_proportions"] = {{"W", sw.W}, {"p", sw.p}};
+    } catch (const RuntimeError& e) {
+      out["shapiro_proportions"] = {{"error", e.what()}};
+    }
+  }
+  const auto qq = normal_qq(thesis.p);
+  out["qq"] = {{"theoretical", qq.theoretical},
+               {"sample", qq.sample},
+               {"slope", qq.line_slope},
+               {"intercept", qq.line_intercept}};
+
+  // All pairs with both tests; the chosen one draws the groups along the thesis scale.
+  PairwiseOptions po;
+  po.holm = o.holm;
+  po.alpha = o.alpha;
+  po.test = PairTest::rank_sum;
+  const auto rank_sum = all_pairs(m, po);
+  po.test = PairTest::signed_rank;
+  const auto signed_rank = all_pairs(m, po);
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](auto a, auto b) { return thesis.mean_rank[a] < thesis.mean_rank[b]; });
+  const auto& chosen = o.pair_test == PairTest::rank_sum ? rank_sum : signed_rank;
+  json scale_order = json::array();
+  for (auto i : order) scale_order.push_back(t.items[i]);
+  json gr = json::array();
+  for (const auto& g : similarity_groups(order, chosen, n)) {
+    json ids = json::array();
+    for (auto i : g) ids.push_back(t.items[i]);
+    gr.push_back(ids);
+  }
+  out["pairwise"] = {
+      {"groups_test", o.pair_test == PairTest::rank_sum ? "rank-sum" : "signed-rank"},
+      {"holm", o.holm},
+      {"alpha", o.alpha},
+      {"rank_sum", pairwise_json(rank_sum, t.items)},
+      {"signed_rank", pairwise_json(signed_rank, t.items)}};
+  out["scale_order"] = scale_order;
+  out["similarity_groups"] = gr;
+
+  // Durations per presentation order and the order effect (Fig. 10.3).
+  json dur = json::object();
+  std::map<int, std::vector<double>> by_pos;
+  for (std::size_t k = 0; k < t.durations_s.size(); ++k)
+    if (std::isfinite(t.durations_s[k])) by_pos[t.positions[k]].push_back(t.durations_s[k]);
+  for (const auto& [pos, v] : by_pos) {
+    const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+    dur["by_position"][std::to_string(pos)] = {
+        {"n", v.size()}, {"mean_s", mean}, {"seconds", five_json(five_number(v))}, {"values", v}};
+  }
+  if (by_pos.size() >= 2) {
+    const auto first = by_pos.begin(), second = std::next(first);
+    const auto r = mann_whitney_u(first->second, second->second);
+    dur["order_test"] = {{"positions", {first->first, second->first}},
+                         {"U", r.statistic},
+                         {"p", r.p},
+                         {"method", r.method},
+                         {"test", "mann-whitney"}};
+  }
+  out["durations"] = dur;
+
+  // Criteria (Fig. 10.6): per item the share of answers that checked each criterion.
+  std::set<std::string> names;
+  std::map<std::string, std::map<std::string, double>> checked;
+  std::map<std::string, double> answers;
+  for (const auto& p : participants)
+    for (const auto& [item, crit] : p.criteria) {
+      if (!index.count(item)) continue;
+      answers[item] += 1;
+      for (const auto& [name, used] : crit) {
+        names.insert(name);
+        if (used) checked[item][name] += 1;
+      }
+    }
+  if (!names.empty()) {
+    json crit;
+    crit["names"] = std::vector<std::string>(names.begin(), names.end());
+    double total_answers = 0;
+    std::map<std::string, double> total_checked;
+    for (const auto& id : t.items) {
+      json row = json::object();
+      for (const auto& name : names) {
+        const double a = answers.count(id) ? answers[id] : 0;
+        const double k = checked[id].count(name) ? checked[id][name] : 0;
+        row[name] = a > 0 ? k / a : std::nan("");
+        total_checked[name] += k;
+      }
+      total_answers += answers.count(id) ? answers[id] : 0;
+      crit["per_item"][id] = row;
+    }
+    for (const auto& name : names)
+      crit["overall"][name] = total_answers > 0 ? total_checked[name] / total_answers : 0.0;
+    crit["answers"] = total_answers;
+    out["criteria"] = crit;
+  }
+
+  // Correlation of each metric with the z-scores (Table 10.3, Fig. 10.8).
+  json cors = json::array();
+  for (std::size_t k = 0; k < metrics.names.size(); ++k) {
+    std::vector<double> x, y;
+    std::vector<std::string> ids;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto it = metrics.values.find(t.items[i]);
+      if (it == metrics.values.end() || !std::isfinite(it->second[k])) continue;
+      x.push_back(it->second[k]);
+      y.push_back(thesis.z[i]);
+      ids.push_back(t.items[i]);
+    }
+    if (x.size() < 3) continue;
+    const auto r = pearson(x, y);
+    json cj = {{"metric", metrics.names[k]},
+               {"n", x.size()},
+               {"r", r.r},
+               {"p", r.p},
+               {"slope", r.slope},
+               {"intercept", r.intercept},
+               {"r2", r.r2},
+               {"items", ids},
+               {"x", x},
+               {"z", y}};
+    if (!r.warning.empty()) cj["warning"] = r.warning;
+    cors.push_back(cj);
+  }
+  out["correlations"] = cors;
+  return out;
+}
+
+}  // namespace
+
+MetricTable read_metrics_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw RuntimeError("cannot read '" + path + "'");
+  MetricTable t;
+  std::string line;
+  std::size_t row = 0;
+  auto split = [](const std::string& s) {
+    std::vector<std::string> cells;
+    std::string cur;
+    std::istringstream ss(s);
+    while (std::getline(ss, cur, ',')) {
+      while (!cur.empty() && (cur.back() == '\r' || cur.back() == ' ')) cur.pop_back();
+      while (!cur.empty() && cur.front() == ' ') cur.erase(cur.begin());
+      cells.push_back(cur);
+    }
+    if (!s.empty() && s.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    auto cells = split(line);
+    if (t.names.empty()) {
+      if (cells.size() < 2) throw RuntimeError(path + ": the header needs item and a metric");
+      t.names.assign(cells.begin() + 1, cells.end());
+      continue;
+    }
+    if (cells.size() != t.names.size() + 1)
+      throw RuntimeError(path + ": row " + std::to_string(row) + " has " +
+                         std::to_string(cells.size()) + " cells, the header has " +
+                         std::to_string(t.names.size() + 1));
+    std::vector<double> v(t.names.size(), std::nan(""));
+    for (std::size_t c = 1; c < cells.size(); ++c) {
+      if (cells[c].empty()) continue;
+      char* end = nullptr;
+      const double x = std::strtod(cells[c].c_str(), &end);
+      if (end != cells[c].c_str() + cells[c].size() || !std::isfinite(x))
+        throw RuntimeError(path + ": row " + std::to_string(row) + ", column " +
+                           std::to_string(c + 1) + " (" + t.names[c - 1] +
+                           ") is not a finite number ('" + cells[c] + "')");
+      v[c - 1] = x;
+    }
+    t.values[cells[0]] = v;
+  }
+  if (t.names.empty()) throw RuntimeError(path + " is empty");
+  return t;
+}
+
+json analyze_study(const std::vector<Participant>& participants,
+                   const std::map<std::string, ManifestItem>& manifest, const MetricTable& metrics,
+                   const StudyOptions& o) {
+  std::vector<const Participant*> included;
+  std::map<std::string, std::size_t> by_status;
+  for (const auto& p : participants) {
+    by_status[p.status.empty() ? "unknown" : p.status] += 1;
+    if (o.all_participants || p.status == "completed" || p.status.empty()) included.push_back(&p);
+  }
+  std::map<std::string, TaskData> tasks;
+  std::vector<std::string> task_order;
+  for (const auto* p : included)
+    for (const auto& t : p->trials) {
+      if (t.ranking.empty()) continue;
+      auto [it, fresh] = tasks.try_emplace(t.task);
+      if (fresh) {
+        it->second.task = t.task;
+        task_order.push_back(t.task);
+      }
+      auto& d = it->second;
+      d.rankings.push_back(t.ranking);
+      d.positions.push_back(t.position);
+      d.participants.push_back(p->id);
+      d.durations_s.push_back(t.client_ms   ? *t.client_ms / 1000
+                              : t.server_ms ? *t.server_ms / 1000
+                                            : std::nan(""));
+    }
+  if (tasks.empty()) throw RuntimeError("the responses hold no ranking trial to analyse");
+  std::sort(task_order.begin(), task_order.end());
+  std::vector<Participant> kept;
+  for (const auto* p : included) kept.push_back(*p);
+  json out;
+  out["format"] = "percept-analysis/1";
+  out["participants"] = {
+      {"total", participants.size()}, {"included", included.size()}, {"by_status", by_status}};
+  out["options"] = {{"alpha", o.alpha},
+                    {"holm", o.holm},
+                    {"groups_test", o.pair_test == PairTest::rank_sum ? "rank-sum" : "signed-rank"},
+                    {"bootstrap", o.bootstrap},
+                    {"seed", o.seed},
+                    {"all_participants", o.all_participants}};
+  out["metrics"] = metrics.names;
+  out["tasks"] = json::array();
+  for (const auto& name : task_order) {
+    auto& d = tasks[name];
+    std::set<std::string> ids;
+    for (const auto& r : d.rankings)
+      for (const auto& g : r) ids.insert(g.begin(), g.end());
+    d.items.assign(ids.begin(), ids.end());
+    out["tasks"].push_back(analyze_task(d, manifest, metrics, kept, o));
+  }
+  return out;
+}
+
+}  // namespace percept::analysis

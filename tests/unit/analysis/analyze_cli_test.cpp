@@ -1,0 +1,148 @@
+// `percept analyze` on the synthetic chapter-10 study (tests/fixtures/analysis/study, written by
+// generate_study.py): the files, the numbers against the library, and the errors.
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "percept/analysis/ranking.hpp"
+#include "percept/analysis/responses.hpp"
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using percept::test::run_percept;
+
+namespace {
+
+std::string study(const std::string& name) {
+  return std::string(PERCEPT_FIXTURE_DIR) + "/analysis/study/" + name;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class AnalyzeCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    dir_ = fs::temp_directory_path() / ("percept-analyze-" + std::to_string(rd()));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F(AnalyzeCli, WritesResultsTablesAndReport) {
+  const auto r = run_percept({"analyze", study("responses.jsonl"), "--out", dir_.string(),
+                              "--manifest", study("manifest.json"), "--metrics",
+                              study("metrics.csv"), "--bootstrap", "50", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json summary = json::parse(r.out);
+  EXPECT_EQ(summary["tasks"].size(), 2u);
+  for (const char* f : {"results.json", "report.html", "kendall_w.csv", "scale.csv", "pairwise.csv",
+                        "similarity_groups.csv", "rank_frequency.csv", "durations.csv",
+                        "criteria.csv", "correlations.csv"})
+    EXPECT_TRUE(fs::exists(dir_ / f)) << f;
+
+  const json res = json::parse(slurp(dir_ / "results.json"));
+  EXPECT_EQ(res["format"], "percept-analysis/1");
+  EXPECT_EQ(res["participants"]["total"], 103);
+  EXPECT_EQ(res["participants"]["included"], 101);  // two abandoned
+  const json& s1 = res["tasks"][0];
+  EXPECT_EQ(s1["task"], "S1");
+  EXPECT_EQ(s1["judges"], 101);
+  EXPECT_EQ(s1["kendall_w"]["by_position"]["1"]["m"], 45);
+  EXPECT_EQ(s1["kendall_w"]["by_position"]["2"]["m"], 56);
+
+  // The merged W equals the library's on the same rankings, read independently here.
+  const auto participants = percept::analysis::read_responses(study("responses.jsonl"));
+  std::vector<std::string> items = s1["items"].get<std::vector<std::string>>();
+  percept::analysis::RankingMatrix m(items);
+  for (const auto& p : participants) {
+    if (p.status != "completed") continue;
+    for (const auto& t : p.trials) {
+      if (t.task != "S1") continue;
+      std::vector<std::vector<std::size_t>> groups;
+      for (const auto& g : t.ranking) {
+        groups.emplace_back();
+        for (const auto& id : g)
+          groups.back().push_back(std::find(items.begin(), items.end(), id) - items.begin());
+      }
+      m.add_groups(groups);
+    }
+  }
+  const auto w = percept::analysis::kendall_w(m);
+  EXPECT_DOUBLE_EQ(s1["kendall_w"]["merged"]["W"].get<double>(), w.W);
+  EXPECT_DOUBLE_EQ(s1["kendall_w"]["merged"]["p"].get<double>(), w.p);
+
+  // Labels from the manifest, 45 pairs per test, groups cover every item, both orders' durations.
+  EXPECT_EQ(s1["labels"][0], "Cross-hatch.");
+  EXPECT_EQ(s1["pairwise"]["rank_sum"].size(), 45u);
+  EXPECT_EQ(s1["pairwise"]["signed_rank"].size(), 45u);
+  std::set<std::string> covered;
+  for (const auto& g : s1["similarity_groups"])
+    for (const auto& id : g) covered.insert(id.get<std::string>());
+  EXPECT_EQ(covered.size(), 10u);
+  EXPECT_TRUE(s1["durations"].contains("order_test"));
+  EXPECT_TRUE(res["tasks"][1].contains("criteria"));  // criteria were asked for S2
+  EXPECT_FALSE(s1.contains("criteria"));
+  ASSERT_EQ(s1["correlations"].size(), 2u);
+  EXPECT_EQ(s1["correlations"][0]["metric"], "ace");
+  EXPECT_LT(s1["correlations"][0]["r"].get<double>(), -0.8);  // ACE predicts distortion
+
+  const std::string html = slurp(dir_ / "report.html");
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("Table 10.1"), std::string::npos);
+  EXPECT_NE(html.find("Wilcoxon rank-sum"), std::string::npos);              // says which test
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no external load
+  const std::string csv = slurp(dir_ / "kendall_w.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "task,set,judges,W,W_uncorrected,chi2,df,p,log10_p");
+}
+
+TEST_F(AnalyzeCli, SignedRankGroupsAndHolm) {
+  const auto r = run_percept({"analyze", study("responses.jsonl"), "--out", dir_.string(),
+                              "--pair-test", "signed-rank", "--holm", "--bootstrap", "0", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json res = json::parse(slurp(dir_ / "results.json"));
+  EXPECT_EQ(res["tasks"][0]["pairwise"]["groups_test"], "signed-rank");
+  for (const auto& c : res["tasks"][0]["pairwise"]["signed_rank"])
+    EXPECT_GE(c["p_adjusted"].get<double>(), c["p"].get<double>());
+  EXPECT_NE(slurp(dir_ / "report.html").find("signed-rank"), std::string::npos);
+}
+
+TEST_F(AnalyzeCli, RefusesBadInput) {
+  fs::create_directories(dir_);
+  const auto bad = (dir_ / "bad.jsonl").string();
+  std::ofstream(bad) << "{\"participant\":\"P1\",\"trials\":[]}\n{not json\n";
+  auto r = run_percept({"analyze", bad, "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("line 2 is not valid JSON"), std::string::npos) << r.err;
+
+  std::ofstream(bad) << "{\"participant\":\"P1\",\"status\":\"completed\",\"trials\":[{\"task\":"
+                        "\"S1\",\"position\":1,\"ranking\":[[\"a\"],[\"b\"]]},]}\n";
+  r = run_percept({"analyze", bad, "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+
+  std::ofstream(bad) << "{\"participant\":\"P1\",\"status\":\"completed\",\"trials\":[{\"task\":"
+                        "\"S1\",\"position\":1,\"ranking\":[[\"a\"],[\"b\"]]}]}\n"
+                        "{\"participant\":\"P2\",\"status\":\"completed\",\"trials\":[{\"task\":"
+                        "\"S1\",\"position\":1,\"ranking\":[[\"a\"],[\"c\"]]}]}\n";
+  r = run_percept({"analyze", bad, "--out", (dir_ / "out").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("participant P1, task S1"), std::string::npos) << r.err;
+
+  r = run_percept({"analyze", study("responses.jsonl"), "--out", (dir_ / "o").string(),
+                   "--pair-test", "t-test"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_percept({"analyze", study("responses.jsonl")});
+  EXPECT_EQ(r.exit_code, 2);  // --out is required
+}
