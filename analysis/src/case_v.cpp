@@ -40,9 +40,10 @@ double log_likelihood(const Eigen::VectorXd& q, const Eigen::MatrixXd& w) {
 }
 
 // Newton's method on the concave log-likelihood, with the mean fixed at 0.
-Eigen::VectorXd fit(const Eigen::MatrixXd& w, int& iterations) {
+Eigen::VectorXd fit(const Eigen::MatrixXd& w, int& iterations,
+                    const Eigen::VectorXd* start = nullptr) {
   const auto n = w.rows();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd q = start ? *start : Eigen::VectorXd::Zero(n);
   double L = log_likelihood(q, w);
   for (iterations = 0; iterations < 200; ++iterations) {
     Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
@@ -162,27 +163,81 @@ CaseV thurstone_case_v(const RankingMatrix& matrix, const CaseVOptions& options)
   if (!(options.confidence > 0 && options.confidence < 1))
     throw RuntimeError("the confidence level must be between 0 and 1");
   const std::size_t n = matrix.item_count(), m = matrix.judges(), B = options.bootstrap;
-  // Resample b draws from its own generator, seeded from (seed, b): the result does not depend on
-  // the thread count, and no B × m table is kept.
-  auto resample = [&](std::size_t b, std::vector<std::uint32_t>& mult) {
+  // Resample b draws from its own generator, seeded from (seed, b), so the result does not depend
+  // on the thread count or the chunking below.
+  auto resample = [&](std::size_t b, std::uint32_t* mult) {
     std::mt19937_64 rng(options.seed + 0x9E3779B97F4A7C15ULL * (b + 1));
-    std::fill(mult.begin(), mult.end(), 0u);
+    std::fill(mult, mult + m, 0u);
     for (std::size_t k = 0; k < m; ++k) ++mult[rng() % m];
   };
-  std::vector<std::vector<double>> samples(B);
-  auto work = [&](std::size_t first, std::size_t step) {
-    std::vector<std::vector<double>> wins(n, std::vector<double>(n, 0.0));
-    std::vector<std::uint32_t> mult(m);
-    for (std::size_t b = first; b < B; b += step) {
-      resample(b, mult);
-      accumulate_wins(matrix, mult, wins);
-      int it = 0;
-      const Eigen::VectorXd q = fit(weights(wins, options.prior_weight), it);
-      samples[b].assign(q.data(), q.data() + q.size());
+  // The win counts of a resample are multiplicities · T, T (judges × pairs) holding each judge's
+  // outcome of each pair (1, ½ or 0): one matrix product per chunk of resamples. In float the
+  // products and sums of these integers and halves are exact (totals < 2^23), so the order of
+  // summation does not matter.
+  const std::size_t P = n * (n - 1) / 2;
+  const std::size_t judge_chunk = std::min<std::size_t>(m, 1u << 16);
+  const bool cache_T = m * P <= (std::size_t{1} << 25);
+  auto fill_T = [&](std::size_t j0, std::size_t rows, Eigen::MatrixXf& T) {
+    T.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(P));
+    for (std::size_t j = 0; j < rows; ++j) {
+      auto r = matrix.row(j0 + j);
+      std::size_t k = 0;
+      for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = a + 1; b < n; ++b, ++k)
+          T(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(k)) = r[a] < r[b]    ? 1.0f
+                                                                          : r[a] == r[b] ? 0.5f
+                                                                                         : 0.0f;
     }
   };
-  const std::size_t threads =
-      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, std::min<std::size_t>(B, 8));
+  Eigen::MatrixXf T_all;
+  if (cache_T) fill_T(0, m, T_all);
+  const Eigen::VectorXd start = [&] {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) v(static_cast<Eigen::Index>(i)) = out.scale_z[i];
+    return v;
+  }();
+  const std::size_t resample_chunk = 16;
+  std::vector<std::vector<double>> samples(B);
+  auto work = [&](std::size_t first_chunk, std::size_t step) {
+    std::vector<std::uint32_t> mult(resample_chunk * m);
+    Eigen::MatrixXf M, T, W;
+    std::vector<std::vector<double>> wins(n, std::vector<double>(n, 0.0));
+    for (std::size_t c = first_chunk; c * resample_chunk < B; c += step) {
+      const std::size_t b0 = c * resample_chunk, nb = std::min(resample_chunk, B - b0);
+      for (std::size_t k = 0; k < nb; ++k) resample(b0 + k, mult.data() + k * m);
+      W = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(nb), static_cast<Eigen::Index>(P));
+      for (std::size_t j0 = 0; j0 < m; j0 += judge_chunk) {
+        const std::size_t rows = std::min(judge_chunk, m - j0);
+        M.resize(static_cast<Eigen::Index>(nb), static_cast<Eigen::Index>(rows));
+        for (std::size_t k = 0; k < nb; ++k)
+          for (std::size_t j = 0; j < rows; ++j)
+            M(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) =
+                static_cast<float>(mult[k * m + j0 + j]);
+        if (cache_T) {
+          W.noalias() +=
+              M * T_all.middleRows(static_cast<Eigen::Index>(j0), static_cast<Eigen::Index>(rows));
+        } else {
+          fill_T(j0, rows, T);
+          W.noalias() += M * T;
+        }
+      }
+      for (std::size_t k = 0; k < nb; ++k) {
+        std::size_t idx = 0;
+        for (std::size_t a = 0; a < n; ++a)
+          for (std::size_t b = a + 1; b < n; ++b, ++idx) {
+            const double wa = W(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(idx));
+            wins[a][b] = wa;
+            wins[b][a] = static_cast<double>(m) - wa;
+          }
+        int it = 0;
+        const Eigen::VectorXd q = fit(weights(wins, options.prior_weight), it, &start);
+        samples[b0 + k].assign(q.data(), q.data() + q.size());
+      }
+    }
+  };
+  const std::size_t chunks = (B + resample_chunk - 1) / resample_chunk;
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1,
+                                                      std::min<std::size_t>(chunks, 8));
   std::vector<std::thread> pool;
   for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
   work(0, threads);

@@ -1,11 +1,58 @@
 #include "percept/analysis/pairwise.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <numeric>
 
+#include "percept/analysis/tail.hpp"
 #include "percept/core/errors.hpp"
 
 namespace percept::analysis {
+namespace {
+
+// A rank column as a histogram of its (few) distinct mid-ranks.
+using Histogram = std::vector<std::pair<double, double>>;  // (value, count), sorted by value
+Histogram histogram(const std::vector<double>& v) {
+  std::map<double, double> h;
+  for (double x : v) h[x] += 1;
+  return {h.begin(), h.end()};
+}
+
+// Mann–Whitney's asymptotic test from two histograms: the same statistic, tie term and normal
+// approximation as mann_whitney_u (all sums here are exact in double), in O(distinct values).
+RankTest mwu_asymptotic(const Histogram& x, const Histogram& y, bool continuity) {
+  double n1 = 0, n2 = 0;
+  for (const auto& [v, c] : x) n1 += c;
+  for (const auto& [v, c] : y) n2 += c;
+  double R1 = 0, ties = 0, start = 0;
+  std::size_t i = 0, j = 0;
+  while (i < x.size() || j < y.size()) {
+    const double v = i == x.size()   ? y[j].first
+                     : j == y.size() ? x[i].first
+                                     : std::min(x[i].first, y[j].first);
+    const double cx = i < x.size() && x[i].first == v ? x[i++].second : 0;
+    const double cy = j < y.size() && y[j].first == v ? y[j++].second : 0;
+    const double t = cx + cy;
+    R1 += cx * (start + (t + 1) / 2);
+    ties += t * t * t - t;
+    start += t;
+  }
+  const double n = n1 + n2, U1 = R1 - n1 * (n1 + 1) / 2, U2 = n1 * n2 - U1;
+  const double s = std::sqrt(n1 * n2 / 12 * ((n + 1) - ties / (n * (n - 1))));
+  double num = std::max(U1, U2) - n1 * n2 / 2;
+  if (continuity) num -= 0.5;
+  RankTest out;
+  out.statistic = U1;
+  out.z = num / s;
+  const Tail t = doubled(normal_sf(out.z));
+  out.p = t.p;
+  out.log10_p = t.log10_p;
+  out.method = "asymptotic";
+  return out;
+}
+
+}  // namespace
 
 std::vector<double> holm_adjust(std::span<const double> p) {
   const std::size_t k = p.size();
@@ -27,6 +74,12 @@ std::vector<PairComparison> all_pairs(const RankingMatrix& matrix, const Pairwis
   if (matrix.judges() == 0) throw RuntimeError("pairwise tests need at least 1 judge");
   std::vector<std::vector<double>> cols(n);
   for (std::size_t i = 0; i < n; ++i) cols[i] = matrix.column(i);
+  // Rank columns hold few distinct values: the asymptotic rank-sum test runs on histograms.
+  const bool fast = o.test == PairTest::rank_sum && matrix.judges() > 8 &&
+                    (o.method == TestMethod::asymptotic || o.method == TestMethod::automatic);
+  std::vector<Histogram> hist;
+  if (fast)
+    for (std::size_t i = 0; i < n; ++i) hist.push_back(histogram(cols[i]));
   std::vector<PairComparison> out;
   out.reserve(n * (n - 1) / 2);
   for (std::size_t a = 0; a < n; ++a)
@@ -35,7 +88,9 @@ std::vector<PairComparison> all_pairs(const RankingMatrix& matrix, const Pairwis
       c.a = a;
       c.b = b;
       RankTest t;
-      if (o.test == PairTest::rank_sum) {
+      if (fast) {
+        t = mwu_asymptotic(hist[a], hist[b], o.continuity);
+      } else if (o.test == PairTest::rank_sum) {
         t = mann_whitney_u(cols[a], cols[b], Alternative::two_sided, o.method, o.continuity);
       } else {
         bool all_zero = true;

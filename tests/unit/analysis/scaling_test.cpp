@@ -126,3 +126,26 @@ TEST(AllPairs, CountsAndSeparatesDistantItems) {
   const auto paired = all_pairs(m, o);
   EXPECT_TRUE(paired[2].significant);
 }
+
+TEST(AllPairs, HistogramPathEqualsTheDirectTest) {
+  RankingMatrix m = simulate({0.0, 0.2, 0.4, 1.0, 1.1}, 300, 21);
+  // Add ties: a judge in three ties the first two items.
+  RankingMatrix tied(m.items());
+  for (std::size_t j = 0; j < m.judges(); ++j) {
+    std::vector<double> r(m.row(j).begin(), m.row(j).end());
+    if (j % 3 == 0) r[1] = r[0];
+    tied.add_positions(r);
+  }
+  for (bool cc : {true, false}) {
+    PairwiseOptions o;
+    o.continuity = cc;
+    const auto pairs = all_pairs(tied, o);
+    for (const auto& p : pairs) {
+      const auto direct = mann_whitney_u(tied.column(p.a), tied.column(p.b), Alternative::two_sided,
+                                         TestMethod::automatic, cc);
+      EXPECT_EQ(p.statistic, direct.statistic);
+      EXPECT_NEAR(p.p, direct.p, 1e-15 + 1e-13 * direct.p);
+      EXPECT_EQ(p.method, direct.method);
+    }
+  }
+}
