@@ -20,6 +20,18 @@ using svg::escape;
 
 double d(const json& v) { return v.is_number() ? v.get<double>() : std::nan(""); }
 
+// The line y = a + b x over [x0, x1], clipped to the y range [y0, y1].
+void clipped_line(svg::Plot& p, double a, double b, double x0, double x1, double y0, double y1,
+                  const std::string& color, const std::string& dash) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return;
+  if (b != 0) {
+    const double ca = (std::min(y0, y1) - a) / b, cb = (std::max(y0, y1) - a) / b;
+    x0 = std::max(x0, std::min(ca, cb));
+    x1 = std::min(x1, std::max(ca, cb));
+  }
+  if (x1 > x0) p.line(x0, a + b * x0, x1, a + b * x1, color, 1.2, dash);
+}
+
 std::string f(const json& v, int digits = 4) {
   if (!v.is_number()) return "–";
   const double x = v.get<double>();
@@ -212,17 +224,7 @@ std::string figure_qq(const json& t) {
   p.x_axis("theoretical quantiles", true);
   p.y_axis("proportion p (eq. 10.2)");
   const double a = d(qq["intercept"]), b = d(qq["slope"]);
-  {
-    // Reference line, clipped to the plotted y range.
-    double xa = lo - 0.2, xb = hi + 0.2;
-    if (b != 0 && std::isfinite(b)) {
-      const double y0 = ylo - pad, y1 = yhi + pad;
-      const double ca = (std::min(y0, y1) - a) / b, cb = (std::max(y0, y1) - a) / b;
-      xa = std::max(xa, std::min(ca, cb));
-      xb = std::min(xb, std::max(ca, cb));
-    }
-    if (xb > xa) p.line(xa, a + b * xa, xb, a + b * xb, "#D55E00", 1.2, "5 3");
-  }
+  clipped_line(p, a, b, lo - 0.2, hi + 0.2, ylo - pad, yhi + pad, "#D55E00", "5 3");
   for (std::size_t i = 0; i < qq["sample"].size(); ++i)
     p.point(d(qq["theoretical"][i]), d(qq["sample"][i]), svg::color(0), 3.5);
   if (t.contains("shapiro_proportions") && t["shapiro_proportions"].contains("W"))
@@ -312,9 +314,8 @@ std::string figure_correlation(const json& t, const json& c) {
   p.title(c["metric"].get<std::string>() + " vs z-score");
   p.x_axis(c["metric"].get<std::string>(), true);
   p.y_axis("z-score");
-  if (c["slope"].is_number())
-    p.line(lo - px, d(c["intercept"]) + d(c["slope"]) * (lo - px), hi + px,
-           d(c["intercept"]) + d(c["slope"]) * (hi + px), "#D55E00", 1.2);
+  clipped_line(p, d(c["intercept"]), d(c["slope"]), lo - px, hi + px, ylo - py, yhi + py, "#D55E00",
+               "");
   for (std::size_t i = 0; i < c["x"].size(); ++i)
     p.point(d(c["x"][i]), d(c["z"][i]), svg::color(0), 3.5,
             label_of(t, c["items"][i].get<std::string>()));
