@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "percept/analysis/case_v.hpp"
 #include "percept/analysis/correlation.hpp"
 #include "percept/analysis/normality.hpp"
 #include "percept/analysis/rank_tests.hpp"
@@ -156,5 +157,20 @@ TEST(Reference, SpearmanMatchesScipy) {
     const auto r = spearman(vec(c["x"]), vec(c["y"]));
     EXPECT_TRUE(close(r.rho, c["rho"]));
     EXPECT_TRUE(close(r.p, c["p"]));
+  }
+}
+
+TEST(Reference, CaseVMatchesAnIndependentScipyFit) {
+  const json f = load("case_v.json");
+  ASSERT_GE(f["cases"].size(), 40u);
+  for (const auto& c : f["cases"]) {
+    const auto& rows = c["rows"];
+    RankingMatrix m(std::vector<std::string>(rows[0].size(), "item"));
+    for (const auto& r : rows) m.add_positions(vec(r));
+    const auto fit = thurstone_case_v(m);
+    const auto ref = vec(c["scale_z"]);
+    // Same model, different optimiser (trust-region Newton, gtol 1e-12): agreement to 1e-7.
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      EXPECT_TRUE(close(fit.scale_z[i], ref[i], 0, 1e-7)) << "m=" << m.judges() << " i=" << i;
   }
 }
