@@ -24,6 +24,10 @@ Distribution subset_sum_distribution(std::span<const std::int64_t> scores, std::
   // P_j(c, s) = (j − c)/j · P_{j−1}(c, s) + c/j · P_{j−1}(c − 1, s − v_j).
   std::vector<std::vector<double>> P(k + 1, std::vector<double>(width, 0.0));
   std::vector<std::int64_t> max_sum(k + 1, 0);  // highest reachable sum per c so far
+  // Lowest reachable sum of c scores: the c smallest (scores are added in ascending order).
+  std::vector<std::size_t> min_sum(k + 1, 0);
+  for (std::size_t c = 1; c <= k; ++c)
+    min_sum[c] = min_sum[c - 1] + static_cast<std::size_t>(sorted[c - 1]);
   P[0][0] = 1;
   for (std::size_t j = 1; j <= N; ++j) {
     const auto v = static_cast<std::size_t>(sorted[j - 1]);
@@ -34,7 +38,7 @@ Distribution subset_sum_distribution(std::span<const std::int64_t> scores, std::
           static_cast<std::size_t>(std::max(max_sum[c], max_sum[c - 1] + sorted[j - 1]));
       auto& cur = P[c];
       const auto& prev = P[c - 1];
-      for (std::size_t s = top + 1; s-- > 0;) {
+      for (std::size_t s = top + 1; s-- > min_sum[c];) {
         double val = keep * cur[s];
         if (s >= v) val += take * prev[s - v];
         cur[s] = val;
