@@ -218,7 +218,7 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
       for (const auto& name : names) {
         const double a = answers.count(id) ? answers[id] : 0;
         const double k = checked[id].count(name) ? checked[id][name] : 0;
-        row[name] = a > 0 ? k / a : std::nan("");
+        row[name] = a > 0 ? json(k / a) : json();  // null: nobody gave criteria for it
         total_checked[name] += k;
       }
       total_answers += answers.count(id) ? answers[id] : 0;
