@@ -1,4 +1,26 @@
-# libpercept_metrics: Metrics (GLCM, ACE, image quality, temporal coherence).
-add_library(percept_metrics cli/register.cpp)
+# libpercept_metrics: GLCM, ACE, image-quality metrics (temporal coherence: issue 10).
+add_library(percept_metrics
+  common/luma_image.cpp
+  common/registry.cpp
+  io/read_luma.cpp
+  glcm/displacements.cpp
+  glcm/glcm.cpp
+  glcm/haralick.cpp
+  glcm/ace.cpp
+  iqa/plane.cpp
+  iqa/psnr.cpp
+  iqa/ssim.cpp
+  iqa/uqi.cpp
+  iqa/vifp.cpp
+  iqa/wsnr.cpp
+  batch/manifest_pairs.cpp
+  batch/run_batch.cpp
+  cli/register.cpp
+  cli/glcm_command.cpp
+  cli/ace_command.cpp
+  cli/quality_commands.cpp
+  cli/batch_command.cpp)
 target_include_directories(percept_metrics PUBLIC include)
-target_link_libraries(percept_metrics PUBLIC percept_core PRIVATE percept_warnings)
+target_link_libraries(percept_metrics
+  PUBLIC percept_core
+  PRIVATE percept_warnings OpenImageIO::OpenImageIO opencv_core Threads::Threads)

@@ -1,0 +1,67 @@
+// SSIM (Wang et al. 2004) and MS-SSIM (Wang, Simoncelli & Bovik 2003).
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "percept/metrics/iqa.hpp"
+#include "plane.hpp"
+
+namespace percept::metrics {
+namespace {
+
+constexpr double k1 = 0.01, k2 = 0.03;
+
+// Mean SSIM and mean contrast-structure term over the valid window positions.
+std::array<double, 2> ssim_and_cs(const detail::Plane& x, const detail::Plane& y, double peak) {
+  static const auto window = detail::gaussian_kernel(11, 1.5);
+  const double c1 = (k1 * peak) * (k1 * peak), c2 = (k2 * peak) * (k2 * peak);
+  const auto sums = detail::windowed_sum<2>(x, y, window, [&](const detail::Moments& m) {
+    const double vx = m.mxx - m.mx * m.mx, vy = m.myy - m.my * m.my, vxy = m.mxy - m.mx * m.my;
+    const double cs = (2 * vxy + c2) / (vx + vy + c2);
+    const double l = (2 * m.mx * m.my + c1) / (m.mx * m.mx + m.my * m.my + c1);
+    return std::array<double, 2>{l * cs, cs};
+  });
+  const double n = static_cast<double>(x.width - 10) * static_cast<double>(x.height - 10);
+  return {sums[0] / n, sums[1] / n};
+}
+
+// 2×2 mean with MATLAB's 'symmetric' border (the last row/column repeats), then decimation.
+detail::Plane halve(const detail::Plane& in) {
+  const int ow = (in.width + 1) / 2, oh = (in.height + 1) / 2;
+  detail::Plane out{ow, oh, std::vector<double>(static_cast<std::size_t>(ow) * oh)};
+  for (int r = 0; r < oh; ++r) {
+    const double* a = in.row(2 * r);
+    const double* b = in.row(std::min(2 * r + 1, in.height - 1));
+    for (int c = 0; c < ow; ++c) {
+      const int c1 = std::min(2 * c + 1, in.width - 1);
+      out.row(r)[c] = (a[2 * c] + a[c1] + b[2 * c] + b[c1]) / 4;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double ssim(const LumaImage& ref, const LumaImage& dist) {
+  detail::check_pair(ref, dist, 11, "SSIM");
+  return ssim_and_cs(detail::to_plane(ref), detail::to_plane(dist), ref.peak())[0];
+}
+
+double msssim(const LumaImage& ref, const LumaImage& dist) {
+  detail::check_pair(ref, dist, 176, "MS-SSIM");
+  static constexpr std::array<double, 5> weights{0.0448, 0.2856, 0.3001, 0.2363, 0.1333};
+  auto x = detail::to_plane(ref), y = detail::to_plane(dist);
+  double result = 1;
+  for (std::size_t s = 0; s < weights.size(); ++s) {
+    const auto [mssim, mcs] = ssim_and_cs(x, y, ref.peak());
+    const double term = s + 1 < weights.size() ? mcs : mssim;
+    result *= std::pow(std::max(term, 0.0), weights[s]);
+    if (s + 1 < weights.size()) {
+      x = halve(x);
+      y = halve(y);
+    }
+  }
+  return result;
+}
+
+}  // namespace percept::metrics
