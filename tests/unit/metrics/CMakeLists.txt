@@ -1,1 +1,13 @@
 # Unit tests of the metrics part (percept_add_test ... LABELS unit).
+percept_add_test(metrics_reference_test LABELS unit
+  SOURCES reference_test.cpp
+  LIBS percept_metrics nlohmann_json::nlohmann_json)
+percept_add_test(metrics_glcm_test LABELS unit
+  SOURCES glcm_test.cpp
+  LIBS percept_metrics)
+percept_add_test(metrics_iqa_test LABELS unit
+  SOURCES iqa_properties_test.cpp
+  LIBS percept_metrics opencv_core opencv_imgproc opencv_quality)
+percept_add_test(metrics_cli_test LABELS integration
+  SOURCES cli_test.cpp
+  LIBS percept_metrics OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

@@ -1,0 +1,151 @@
+// GLCM, displacement set and ACE: contracts and properties that the fixtures do not cover.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "percept/core/errors.hpp"
+#include "percept/metrics/ace.hpp"
+#include "percept/metrics/glcm.hpp"
+#include "percept/metrics/haralick.hpp"
+
+using namespace percept::metrics;
+
+namespace {
+LumaImage random_image(int w, int h, unsigned seed, int bits = 8) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> v(0, bits == 16 ? 65535 : 255);
+  std::vector<double> px(static_cast<std::size_t>(w) * h);
+  for (auto& p : px) p = v(rng);
+  return make_luma(w, h, std::move(px), bits);
+}
+}  // namespace
+
+TEST(Displacements, ThesisSetHasTngclVectors) {
+  for (int tnx = 0; tnx <= 5; ++tnx)
+    for (int tny = 0; tny <= 5; ++tny) {
+      if (tnx + tny == 0) continue;
+      const auto d = thesis_displacements(tnx, tny);
+      EXPECT_EQ(d.size(), static_cast<std::size_t>(2 * tnx * tny + tnx + tny));
+      for (std::size_t i = 0; i < d.size(); ++i)
+        for (std::size_t j = i + 1; j < d.size(); ++j) EXPECT_FALSE(d[i] == d[j]);
+      for (const auto& v : d) {
+        EXPECT_TRUE(v.dy > 0 || (v.dy == 0 && v.dx > 0));  // one of each ± pair
+        EXPECT_LE(std::abs(v.dx), tnx);
+        EXPECT_LE(v.dy, tny);
+      }
+    }
+  EXPECT_EQ(thesis_displacements(4, 4).size(), 40u);
+  EXPECT_THROW(thesis_displacements(0, 0), percept::UsageError);
+  EXPECT_THROW(thesis_displacements(-1, 2), percept::UsageError);
+}
+
+TEST(Glcm, HandComputedExample) {
+  // The 4×4 example of Haralick et al. 1973 (levels 0..3, displacement (1, 0)).
+  const auto img = make_luma(4, 4, {0, 0, 1, 1, 0, 0, 1, 1, 0, 2, 2, 2, 2, 2, 3, 3}, 8);
+  LumaImage q = img;
+  q.bits = 8;
+  // With G = 256 the levels are the values themselves.
+  const auto g = glcm(q, 256, {1, 0});
+  EXPECT_EQ(g.pairs, 12u);
+  EXPECT_EQ(g.counts[0 * 256 + 0], 2u);
+  EXPECT_EQ(g.counts[0 * 256 + 1], 2u);
+  EXPECT_EQ(g.counts[0 * 256 + 2], 1u);
+  EXPECT_EQ(g.counts[1 * 256 + 1], 2u);
+  EXPECT_EQ(g.counts[2 * 256 + 2], 3u);
+  EXPECT_EQ(g.counts[2 * 256 + 3], 1u);
+  EXPECT_EQ(g.counts[3 * 256 + 3], 1u);
+  const auto s = glcm(q, 256, {1, 0}, true);
+  EXPECT_EQ(s.pairs, 24u);
+  EXPECT_EQ(s.counts[0], 4u);
+  EXPECT_EQ(s.counts[1], 2u);
+  EXPECT_EQ(s.counts[256], 2u);
+}
+
+TEST(Glcm, NegativeDisplacementIsTheTranspose) {
+  const auto img = random_image(37, 23, 3);
+  const auto a = glcm(img, 16, {3, 2});
+  const auto b = glcm(img, 16, {-3, -2});
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j) EXPECT_EQ(a.counts[i * 16 + j], b.counts[j * 16 + i]);
+}
+
+TEST(Glcm, QuantisationOf16BitAndFloatImages) {
+  const auto img16 = make_luma(4, 1, {0, 4095, 4096, 65535}, 16);
+  EXPECT_EQ(quantise(img16, 16), (std::vector<std::uint16_t>{0, 0, 1, 15}));
+  // Float images: q = floor(v·G), values outside [0, 1) clamp to the end levels.
+  const auto f = make_luma(5, 1, {-0.5, 0.0, 0.49, 0.999, 1.0}, 0);
+  EXPECT_EQ(quantise(f, 4), (std::vector<std::uint16_t>{0, 0, 1, 3, 3}));
+  EXPECT_THROW(quantise(f, 1), percept::UsageError);
+  EXPECT_THROW(quantise(f, 65537), percept::UsageError);
+}
+
+TEST(Glcm, DisplacementLargerThanImageIsRefused) {
+  const auto img = random_image(5, 4, 1);
+  EXPECT_THROW(glcm(img, 8, {5, 0}), percept::UsageError);
+  EXPECT_THROW(glcm(img, 8, {0, -4}), percept::UsageError);
+  EXPECT_NO_THROW(glcm(img, 8, {4, 3}));
+}
+
+TEST(Glcm, SetMatchesSingleMatricesForAnyThreadCount) {
+  const auto img = random_image(61, 47, 9);
+  const auto d = thesis_displacements(3, 2);
+  const auto q = quantise(img, 32);
+  const auto one = glcm_set(q, 61, 47, 32, d, false, 1);
+  const auto many = glcm_set(q, 61, 47, 32, d, false, 3);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    EXPECT_EQ(one[k].counts, many[k].counts);
+    EXPECT_EQ(one[k].counts, glcm(img, 32, d[k]).counts);
+  }
+}
+
+TEST(Haralick, ConstantMatrixConventions) {
+  std::vector<double> p(9, 0.0);
+  p[4] = 1.0;  // all pairs (1, 1)
+  const auto f = haralick(p, 3);
+  EXPECT_EQ(f.contrast, 0.0);
+  EXPECT_EQ(f.homogeneity, 1.0);
+  EXPECT_EQ(f.asm_, 1.0);
+  EXPECT_EQ(f.correlation, 1.0);  // skimage: σ < 1e-15 gives 1
+  EXPECT_EQ(f.entropy, 0.0);
+  EXPECT_THROW(haralick(std::vector<double>(8, 0.1), 3), percept::UsageError);
+  EXPECT_THROW(haralick(std::vector<double>(9, 0.0), 3), percept::UsageError);
+}
+
+TEST(Ace, PropertiesOfTheDistance) {
+  const auto a = random_image(64, 48, 1), b = random_image(50, 70, 2);
+  EXPECT_EQ(ace(a, a), 0.0);
+  const double ab = ace(a, b);
+  EXPECT_DOUBLE_EQ(ab, ace(b, a));
+  EXPECT_GT(ab, 0.0);
+  EXPECT_LE(ab, 2.0);
+  // Normalised matrices: a tiled copy has almost the same co-occurrence statistics.
+  std::vector<double> tiled;
+  for (int y = 0; y < 96; ++y)
+    for (int x = 0; x < 128; ++x) tiled.push_back(a.at(x % 64, y % 48));
+  EXPECT_LT(ace(a, make_luma(128, 96, tiled)), 0.25 * ab);
+}
+
+TEST(Ace, RawCountsScaleWithAreaAndNeedSameSize) {
+  const auto a = random_image(40, 30, 5), b = random_image(40, 30, 6);
+  AceOptions raw;
+  raw.raw_counts = true;
+  const double r = ace(a, b, raw);
+  const double n = ace(a, b);
+  // Every displacement of (4, 4) on 40×30 has between 36·26 and 40·30 pairs.
+  EXPECT_GT(r, n * 36 * 26);
+  EXPECT_LT(r, n * 40 * 30);
+  EXPECT_THROW(ace(a, random_image(41, 30, 7), raw), percept::UsageError);
+}
+
+TEST(Ace, TooSmallImageIsRefused) {
+  EXPECT_THROW(ace(random_image(4, 4, 1), random_image(40, 40, 2)), percept::UsageError);
+}
+
+TEST(LumaImage, BadConstructionIsRefused) {
+  EXPECT_THROW(make_luma(2, 2, {1, 2, 3}), percept::UsageError);
+  EXPECT_THROW(make_luma(0, 2, {}), percept::UsageError);
+  EXPECT_THROW(make_luma(1, 1, {NAN}), percept::UsageError);
+  EXPECT_THROW(make_luma(1, 1, {1}, 12), percept::UsageError);
+  EXPECT_EQ(make_luma(1, 1, {1}, 16).peak(), 65535.0);
+  EXPECT_EQ(make_luma(1, 1, {1}, 0).range(), 1.0);
+}

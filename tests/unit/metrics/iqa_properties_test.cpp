@@ -1,0 +1,170 @@
+// Properties the papers state for the quality metrics (identity gives the ideal value,
+// monotone under increasing Gaussian noise and blur, symmetry where it holds), bad input,
+// and a cross-check against OpenCV's quality module where its conventions match.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/quality.hpp>
+
+#include "percept/core/errors.hpp"
+#include "percept/metrics/iqa.hpp"
+
+using namespace percept::metrics;
+
+namespace {
+
+// A smooth, textured 8-bit test image (sums of sinusoids plus fine noise).
+LumaImage texture(int w, int h, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, 6);
+  std::vector<double> px;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double v = 128 + 50 * std::sin(x * 0.21 + seed) * std::cos(y * 0.13) +
+                       30 * std::sin((x + 2 * y) * 0.05) + n(rng);
+      px.push_back(std::clamp(std::round(v), 0.0, 255.0));
+    }
+  return make_luma(w, h, std::move(px));
+}
+
+LumaImage add_noise(const LumaImage& img, double sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0, 1);
+  auto out = img;
+  for (auto& p : out.pixels) p = std::clamp(p + sigma * n(rng), 0.0, 255.0);
+  return out;
+}
+
+cv::Mat to_mat(const LumaImage& img) {
+  cv::Mat m(img.height, img.width, CV_64F);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) m.at<double>(y, x) = img.at(x, y);
+  return m;
+}
+
+LumaImage blur(const LumaImage& img, double sigma) {
+  cv::Mat out;
+  cv::GaussianBlur(to_mat(img), out, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+  auto r = img;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) r.pixels[y * img.width + x] = out.at<double>(y, x);
+  return r;
+}
+
+using Metric = std::function<double(const LumaImage&, const LumaImage&)>;
+struct Named {
+  const char* name;
+  Metric f;
+  double ideal;  // value for identical images
+  bool symmetric;
+};
+const std::vector<Named> metrics = {
+    {"psnr", psnr, INFINITY, true},  {"snr", snr, INFINITY, false}, {"ssim", ssim, 1.0, true},
+    {"msssim", msssim, 1.0, true},   {"uqi", uqi, 1.0, true},       {"vifp", vifp, 1.0, false},
+    {"wsnr", wsnr, INFINITY, false},
+};
+
+}  // namespace
+
+TEST(QualityMetrics, IdenticalImagesGiveTheIdealValue) {
+  const auto a = texture(200, 180, 1);
+  for (const auto& m : metrics) {
+    if (std::isinf(m.ideal))
+      EXPECT_EQ(m.f(a, a), m.ideal) << m.name;
+    else
+      EXPECT_NEAR(m.f(a, a), m.ideal, 1e-9) << m.name;
+  }
+}
+
+TEST(QualityMetrics, MonotoneUnderIncreasingNoise) {
+  const auto a = texture(200, 180, 2);
+  for (const auto& m : metrics) {
+    double previous = m.f(a, add_noise(a, 2, 10));
+    for (double sigma : {5.0, 10.0, 20.0, 40.0}) {
+      const double v = m.f(a, add_noise(a, sigma, 10 + static_cast<unsigned>(sigma)));
+      EXPECT_LT(v, previous) << m.name << " at noise sigma " << sigma;
+      previous = v;
+    }
+  }
+}
+
+TEST(QualityMetrics, MonotoneUnderIncreasingBlur) {
+  const auto a = texture(200, 180, 3);
+  for (const auto& m : metrics) {
+    double previous = m.f(a, blur(a, 0.5));
+    for (double sigma : {1.0, 2.0, 3.0, 5.0}) {
+      const double v = m.f(a, blur(a, sigma));
+      EXPECT_LT(v, previous) << m.name << " at blur sigma " << sigma;
+      previous = v;
+    }
+  }
+}
+
+TEST(QualityMetrics, SymmetricWhereTheFormulaIs) {
+  const auto a = texture(190, 177, 4), b = add_noise(blur(a, 1.5), 8, 5);
+  for (const auto& m : metrics)
+    if (m.symmetric) {
+      EXPECT_NEAR(m.f(a, b), m.f(b, a), 1e-12) << m.name;
+    }
+  EXPECT_GT(std::abs(vifp(a, b) - vifp(b, a)), 1e-6);  // VIFP is not symmetric
+}
+
+TEST(QualityMetrics, SizesAreChecked) {
+  const auto a = texture(200, 180, 1), b = texture(200, 181, 1);
+  for (const auto& m : metrics) EXPECT_THROW(m.f(a, b), percept::UsageError) << m.name;
+  const auto small = texture(10, 40, 1);
+  EXPECT_THROW(ssim(small, small), percept::UsageError);
+  const auto s175 = texture(175, 300, 1);
+  EXPECT_THROW(msssim(s175, s175), percept::UsageError);
+  EXPECT_NO_THROW(msssim(texture(176, 176, 1), texture(176, 176, 2)));
+  EXPECT_THROW(uqi(texture(7, 9, 1), texture(7, 9, 1)), percept::UsageError);
+  EXPECT_THROW(vifp(texture(40, 80, 1), texture(40, 80, 1)), percept::UsageError);
+  EXPECT_NO_THROW(vifp(texture(41, 41, 1), texture(41, 41, 2)));
+  EXPECT_NO_THROW(ssim(texture(11, 11, 1), texture(11, 11, 2)));
+}
+
+TEST(QualityMetrics, ConstantImagesDoNotDivideByZero) {
+  const auto flat = make_luma(64, 64, std::vector<double>(64 * 64, 100.0));
+  const auto flat2 = make_luma(64, 64, std::vector<double>(64 * 64, 120.0));
+  const auto black = make_luma(64, 64, std::vector<double>(64 * 64, 0.0));
+  EXPECT_EQ(ssim(flat, flat), 1.0);
+  const double l = (2 * 100.0 * 120 + 6.5025) / (100.0 * 100 + 120 * 120 + 6.5025);
+  EXPECT_NEAR(ssim(flat, flat2), l, 1e-12);  // only the luminance term remains
+  EXPECT_EQ(uqi(flat, flat), 1.0);
+  EXPECT_NEAR(uqi(flat, flat2), 2 * 100.0 * 120 / (100.0 * 100 + 120 * 120), 1e-12);
+  EXPECT_EQ(uqi(black, black), 1.0);  // img_qi.m: both means and variances zero
+  EXPECT_NEAR(psnr(flat, flat2), 10 * std::log10(255.0 * 255 / 400), 1e-12);
+  EXPECT_EQ(snr(black, flat), -INFINITY);
+  EXPECT_TRUE(std::isnan(vifp(flat, flat2)));  // a flat reference carries no information
+}
+
+TEST(QualityMetrics, PeakFollowsTheBitDepth) {
+  auto a = texture(64, 64, 7);
+  auto b = add_noise(a, 3, 8);
+  const double p8 = psnr(a, b);
+  for (auto* img : {&a, &b}) {
+    img->bits = 16;
+    for (auto& p : img->pixels) p *= 257;  // 8-bit values spread over 16 bits
+  }
+  EXPECT_NEAR(psnr(a, b), p8, 1e-9);
+  EXPECT_NEAR(ssim(a, b), ssim(texture(64, 64, 7), add_noise(texture(64, 64, 7), 3, 8)), 1e-9);
+}
+
+TEST(QualityMetrics, PsnrAndSsimAgreeWithOpenCvQuality) {
+  const auto a = texture(157, 131, 9), b = add_noise(blur(a, 1.0), 6, 3);
+  const cv::Mat ma = to_mat(a), mb = to_mat(b);
+  const double cv_psnr = cv::quality::QualityPSNR::compute(ma, mb, cv::noArray(), 255.0)[0];
+  EXPECT_NEAR(psnr(a, b), cv_psnr, 1e-9 * cv_psnr);
+  const double cv_mse = cv::quality::QualityMSE::compute(ma, mb, cv::noArray())[0];
+  EXPECT_NEAR(mse(a, b), cv_mse, 1e-9 * cv_mse);
+  // OpenCV's SSIM map uses the same 11×11 σ = 1.5 window but covers the borders too; the
+  // mean of its map over the valid positions is our SSIM.
+  cv::Mat map;
+  cv::quality::QualitySSIM::compute(ma, mb, map);
+  const cv::Mat inner = map(cv::Rect(5, 5, a.width - 10, a.height - 10));
+  EXPECT_NEAR(ssim(a, b), cv::mean(inner)[0], 1e-6);
+}

@@ -1,0 +1,126 @@
+// GLCM, ACE, Haralick features, PSNR, SNR and SSIM against the committed NumPy / scikit-image
+// 0.19 values of tests/fixtures/metrics/make_fixtures.py. Tolerances: GLCM counts exact;
+// normalised matrices, features and ACE 1e-12 relative; PSNR, SNR and SSIM 1e-7 relative.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "percept/metrics/ace.hpp"
+#include "percept/metrics/glcm.hpp"
+#include "percept/metrics/haralick.hpp"
+#include "percept/metrics/iqa.hpp"
+
+using namespace percept::metrics;
+
+namespace {
+
+const nlohmann::json& reference() {
+  static const nlohmann::json doc = [] {
+    std::ifstream in(std::string(PERCEPT_FIXTURE_DIR) + "/metrics/reference.json");
+    return nlohmann::json::parse(in);
+  }();
+  return doc;
+}
+
+const LumaImage& image(const std::string& name) {
+  static std::map<std::string, LumaImage> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    const auto& j = reference()["images"][name];
+    it = cache
+             .emplace(name, make_luma(j["width"], j["height"],
+                                      j["pixels"].get<std::vector<double>>(), j["bits"]))
+             .first;
+  }
+  return it->second;
+}
+
+// |a - b| <= tol · max(1, |b|): relative for large values, absolute near zero.
+void expect_close(double actual, double expected, double tol, const std::string& what) {
+  EXPECT_LE(std::abs(actual - expected), tol * std::max(1.0, std::abs(expected)))
+      << what << ": " << actual << " vs " << expected;
+}
+
+}  // namespace
+
+TEST(MetricsReference, FixtureIsLarge) {
+  EXPECT_GE(reference()["glcm"].size(), 300u);
+  EXPECT_GE(reference()["ace"].size(), 40u);
+  EXPECT_GE(reference()["iqa"].size(), 30u);
+  EXPECT_GE(reference()["skimage_graycomatrix_checked"].get<int>(), 100);
+}
+
+TEST(MetricsReference, GlcmCountsAndHaralickFeatures) {
+  double worst = 0;
+  for (const auto& c : reference()["glcm"]) {
+    const std::string what = c["image"].get<std::string>() + " G=" + c["levels"].dump() + " d=(" +
+                             c["dx"].dump() + "," + c["dy"].dump() + ")" +
+                             (c["symmetric"].get<bool>() ? " sym" : "");
+    const int levels = c["levels"];
+    const auto g = glcm(image(c["image"]), levels, {c["dx"], c["dy"]}, c["symmetric"]);
+    ASSERT_EQ(g.pairs, c["pairs"].get<std::uint64_t>()) << what;
+    std::vector<std::uint64_t> expected(g.counts.size(), 0);
+    for (const auto& t : c["nonzero"])
+      expected[t[0].get<std::size_t>() * levels + t[1].get<std::size_t>()] = t[2];
+    ASSERT_EQ(g.counts, expected) << what;
+    const auto p = g.normalised();
+    double sum = 0;
+    for (double v : p) sum += v;
+    expect_close(sum, 1.0, 1e-12, what + " sum");
+    const auto f = haralick(p, levels);
+    const auto& e = c["features"];
+    const std::map<std::string, double> got = {
+        {"contrast", f.contrast},       {"dissimilarity", f.dissimilarity},
+        {"homogeneity", f.homogeneity}, {"ASM", f.asm_},
+        {"energy", f.energy},           {"correlation", f.correlation},
+        {"entropy", f.entropy}};
+    for (const auto& [key, value] : got) {
+      const double ref = e[key];
+      expect_close(value, ref, 1e-12, what + " " + key);
+      worst = std::max(worst, std::abs(value - ref) / std::max(1.0, std::abs(ref)));
+    }
+  }
+  RecordProperty("worst_feature_error", std::to_string(worst));
+}
+
+TEST(MetricsReference, AceNormalisedAndRawCounts) {
+  for (const auto& c : reference()["ace"]) {
+    const std::string what = c["a"].get<std::string>() + " vs " + c["b"].get<std::string>() +
+                             " G=" + c["levels"].dump() + " T=(" + c["tnx"].dump() + "," +
+                             c["tny"].dump() + ")";
+    AceOptions o;
+    o.levels = c["levels"];
+    o.tnx = c["tnx"];
+    o.tny = c["tny"];
+    expect_close(ace(image(c["a"]), image(c["b"]), o), c["ace"], 1e-12, what);
+    if (c.contains("ace_raw")) {
+      o.raw_counts = true;
+      expect_close(ace(image(c["a"]), image(c["b"]), o), c["ace_raw"], 1e-12, what + " raw");
+    }
+  }
+}
+
+TEST(MetricsReference, PsnrSnrSsimMatchScikitImage) {
+  double worst_ssim = 0;
+  for (const auto& c : reference()["iqa"]) {
+    const auto& ref = image(c["ref"]);
+    const std::string what = c["ref"].get<std::string>() + " " + c["kind"].get<std::string>();
+    const auto dist = make_luma(ref.width, ref.height, c["dist"].get<std::vector<double>>(), 8);
+    expect_close(mse(ref, dist), c["mse"], 1e-12, what + " mse");
+    if (c["psnr"].is_null()) {
+      EXPECT_EQ(psnr(ref, dist), INFINITY) << what;
+      EXPECT_EQ(snr(ref, dist), INFINITY) << what;
+    } else {
+      expect_close(psnr(ref, dist), c["psnr"], 1e-7, what + " psnr");
+      expect_close(snr(ref, dist), c["snr"], 1e-7, what + " snr");
+    }
+    const double s = ssim(ref, dist);
+    expect_close(s, c["ssim"], 1e-7, what + " ssim");
+    worst_ssim = std::max(worst_ssim, std::abs(s - c["ssim"].get<double>()));
+  }
+  RecordProperty("worst_ssim_error", std::to_string(worst_ssim));
+}
