@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "../common/parallel.hpp"
@@ -34,67 +35,133 @@ PairRange pair_range(int width, int height, Displacement d) {
   return r;
 }
 
-// Counting into several interleaved sub-histograms breaks the store-to-load dependency that a
-// run of equal pairs (flat texture regions) creates on a single counter.
-template <int Lanes>
-void count_pairs(const std::uint16_t* q, int width, int levels, Displacement d, PairRange r,
-                 std::vector<std::uint32_t>& lanes, std::vector<std::uint64_t>& out) {
+// One unit of work: the displacements of one image that share a row offset dy. All of them
+// read the same two rows, so each reference pixel is loaded once and increments K different
+// matrices in turn; consecutive increments of one matrix are K apart, which hides the
+// store-to-load latency that runs of equal pairs (flat regions) would otherwise expose.
+struct Task {
+  std::size_t image;
+  int dy;
+  std::vector<std::size_t> members;  // indices into the displacement list
+};
+
+// The thesis set's inner loop with compile-time G and K: matrices lie one after another, the
+// K neighbours are consecutive columns, so every address is a register plus an immediate.
+template <int L, int K, class Counter>
+void fused_kernel(const std::uint32_t* ra, const std::uint16_t* b, int xa, int xb, Counter* local) {
+  for (int x = xa; x < xb; ++x) {
+    const std::uint32_t r = ra[x];
+    const std::uint16_t* n = b + x;
+    for (int k = 0; k < K; ++k) ++local[k * L * L + r + n[k]];
+  }
+}
+
+template <int L, class Counter>
+bool fused_levels(const std::uint32_t* ra, const std::uint16_t* b, int xa, int xb, int k_count,
+                  Counter* local) {
+  switch (k_count) {
+    case 9:
+      fused_kernel<L, 9>(ra, b, xa, xb, local);
+      return true;
+    case 4:
+      fused_kernel<L, 4>(ra, b, xa, xb, local);
+      return true;
+    default:
+      return false;
+  }
+}
+
+// True when the fast kernel applied: consecutive dx and a G and K it is compiled for.
+template <class Counter>
+bool fused(const std::uint32_t* ra, const std::uint16_t* b, int xa, int xb, int levels,
+           const std::vector<Displacement>& d, Counter* local) {
+  for (std::size_t k = 1; k < d.size(); ++k)
+    if (d[k].dx != d[0].dx + static_cast<int>(k)) return false;
+  const std::uint16_t* n = b + d[0].dx;
+  const int k_count = static_cast<int>(d.size());
+  switch (levels) {
+    case 8:
+      return fused_levels<8>(ra, n, xa, xb, k_count, local);
+    case 16:
+      return fused_levels<16>(ra, n, xa, xb, k_count, local);
+    case 32:
+      return fused_levels<32>(ra, n, xa, xb, k_count, local);
+    case 64:
+      return fused_levels<64>(ra, n, xa, xb, k_count, local);
+    default:
+      return false;
+  }
+}
+
+template <class Counter>
+void count_family(const std::uint16_t* q, int width, int height, int levels,
+                  const std::vector<Displacement>& all, const Task& task, std::vector<Glcm>& out) {
   const std::size_t cells = static_cast<std::size_t>(levels) * levels;
-  lanes.assign(cells * Lanes, 0);
-  std::uint32_t* h = lanes.data();
-  std::uint64_t in_lanes = 0;
-  const int n = r.x1 - r.x0;
+  const std::size_t k_count = task.members.size();
+  std::vector<Displacement> d;
+  for (auto m : task.members) d.push_back(all[m]);
+  int dx_min = d[0].dx, dx_max = d[0].dx;
+  for (const auto& v : d) dx_min = std::min(dx_min, v.dx), dx_max = std::max(dx_max, v.dx);
+  const int dy = task.dy;
+  const int y0 = std::max(0, -dy), y1 = std::min(height, height - dy);
+  // Columns where every member's neighbour is inside; the edges go member by member.
+  const int xa = std::max(0, -dx_min), xb = std::min(width, width - dx_max);
+
+  std::vector<Counter> local(cells * k_count, 0);
+  const std::uint64_t limit = static_cast<std::uint64_t>(static_cast<Counter>(~Counter{0}));
+  const std::uint64_t rows_per_flush =
+      std::max<std::uint64_t>(1, limit / static_cast<std::uint64_t>(width));
+  std::vector<std::uint32_t> premultiplied(static_cast<std::size_t>(width));
   auto flush = [&] {
-    for (std::size_t c = 0; c < cells; ++c) {
-      std::uint64_t s = 0;
-      for (int l = 0; l < Lanes; ++l) s += h[c * Lanes + l];
-      out[c] += s;
+    for (std::size_t k = 0; k < k_count; ++k) {
+      auto& counts = out[task.members[k]].counts;
+      const Counter* src = local.data() + k * cells;
+      for (std::size_t c = 0; c < cells; ++c) counts[c] += src[c];
     }
-    std::fill(lanes.begin(), lanes.end(), 0u);
-    in_lanes = 0;
+    std::fill(local.begin(), local.end(), Counter{0});
   };
-  for (int y = r.y0; y < r.y1; ++y) {
-    const std::uint16_t* a = q + static_cast<std::size_t>(y) * width + r.x0;
-    const std::uint16_t* b = q + static_cast<std::size_t>(y + d.dy) * width + r.x0 + d.dx;
-    int x = 0;
-    for (; x + Lanes <= n; x += Lanes)
-      for (int l = 0; l < Lanes; ++l)
-        ++h[(static_cast<std::size_t>(a[x + l]) * levels + b[x + l]) * Lanes + l];
-    for (; x < n; ++x) ++h[(static_cast<std::size_t>(a[x]) * levels + b[x]) * Lanes];
-    in_lanes += static_cast<std::uint64_t>(n);
-    // A 32-bit lane cannot overflow before 2^32 pairs have gone in.
-    if (in_lanes > 0xF0000000ull - static_cast<std::uint64_t>(n)) flush();
+  std::vector<Counter*> mat(k_count);
+  std::vector<int> off(k_count);
+  for (std::size_t k = 0; k < k_count; ++k) {
+    mat[k] = local.data() + k * cells;
+    off[k] = d[k].dx;
+  }
+  std::uint64_t rows = 0;
+  for (int y = y0; y < y1; ++y) {
+    const std::uint16_t* a = q + static_cast<std::size_t>(y) * width;
+    const std::uint16_t* b = q + static_cast<std::size_t>(y + dy) * width;
+    for (int x = 0; x < width; ++x) premultiplied[x] = static_cast<std::uint32_t>(a[x]) * levels;
+    const std::uint32_t* ra = premultiplied.data();
+    // Edges: columns outside [xa, xb) for members whose neighbour is still inside.
+    for (std::size_t k = 0; k < k_count; ++k) {
+      const int lo = std::max(0, -off[k]), hi = std::min(width, width - off[k]);
+      for (int x = lo; x < std::min(hi, xa); ++x) ++mat[k][ra[x] + b[x + off[k]]];
+      for (int x = std::max(lo, xb); x < hi; ++x) ++mat[k][ra[x] + b[x + off[k]]];
+    }
+    if (!fused(ra, b, xa, xb, levels, d, local.data()))
+      for (int x = xa; x < xb; ++x) {
+        const std::uint32_t r = ra[x];
+        for (std::size_t k = 0; k < k_count; ++k) ++mat[k][r + b[x + off[k]]];
+      }
+    if (++rows == rows_per_flush) {
+      flush();
+      rows = 0;
+    }
   }
   flush();
 }
 
-Glcm count_one(const std::uint16_t* q, int width, int height, int levels, Displacement d,
-               bool symmetric, std::vector<std::uint32_t>& scratch) {
-  const PairRange r = pair_range(width, height, d);
-  Glcm g;
-  g.levels = levels;
-  g.counts.assign(static_cast<std::size_t>(levels) * levels, 0);
-  if (levels <= 128)
-    count_pairs<4>(q, width, levels, d, r, scratch, g.counts);
-  else
-    count_pairs<1>(q, width, levels, d, r, scratch, g.counts);
-  g.pairs = r.count();
-  if (symmetric) {
-    for (int i = 0; i < levels; ++i)
-      for (int j = i; j < levels; ++j) {
-        auto& a = g.counts[static_cast<std::size_t>(i) * levels + j];
-        auto& b = g.counts[static_cast<std::size_t>(j) * levels + i];
-        if (i == j) {
-          a *= 2;
-        } else {
-          const auto s = a + b;
-          a = s;
-          b = s;
-        }
-      }
-    g.pairs *= 2;
+void symmetrise(Glcm& g) {
+  const std::size_t n = static_cast<std::size_t>(g.levels);
+  for (std::size_t i = 0; i < n; ++i) {
+    g.counts[i * n + i] *= 2;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const auto s = g.counts[i * n + j] + g.counts[j * n + i];
+      g.counts[i * n + j] = s;
+      g.counts[j * n + i] = s;
+    }
   }
-  return g;
+  g.pairs *= 2;
 }
 
 }  // namespace
@@ -118,26 +185,64 @@ std::vector<std::uint16_t> quantise(const LumaImage& image, int levels) {
   return q;
 }
 
-Glcm glcm(const LumaImage& image, int levels, Displacement d, bool symmetric) {
-  const auto q = quantise(image, levels);
-  std::vector<std::uint32_t> scratch;
-  return count_one(q.data(), image.width, image.height, levels, d, symmetric, scratch);
+std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& images, int levels,
+                                         const std::vector<Displacement>& displacements,
+                                         bool symmetric, unsigned threads) {
+  check_levels(levels);
+  const std::size_t cells = static_cast<std::size_t>(levels) * levels;
+  std::vector<std::vector<Glcm>> out(images.size());
+  std::vector<Task> tasks;
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const auto& img = images[i];
+    if (!img.levels || img.levels->size() != static_cast<std::size_t>(img.width) * img.height)
+      throw UsageError("the quantised image does not hold width × height values");
+    out[i].resize(displacements.size());
+    std::map<int, std::vector<std::size_t>> by_dy;
+    for (std::size_t k = 0; k < displacements.size(); ++k) {
+      const auto r = pair_range(img.width, img.height, displacements[k]);  // fail before work
+      out[i][k].levels = levels;
+      out[i][k].pairs = r.count();
+      out[i][k].counts.assign(cells, 0);
+      by_dy[displacements[k].dy].push_back(k);
+    }
+    // At most 9 matrices per task keeps a task's counters in L1/L2 for G = 32.
+    for (auto& [dy, members] : by_dy)
+      for (std::size_t s = 0; s < members.size(); s += 9)
+        tasks.push_back(
+            {i, dy,
+             std::vector<std::size_t>(
+                 members.begin() + static_cast<std::ptrdiff_t>(s),
+                 members.begin() + static_cast<std::ptrdiff_t>(std::min(members.size(), s + 9)))});
+  }
+  // Largest tasks first, so the last one to start is small.
+  std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) {
+    return a.members.size() > b.members.size();
+  });
+  detail::parallel_for(tasks.size(), threads, [&](std::size_t t) {
+    const auto& task = tasks[t];
+    const auto& img = images[task.image];
+    if (levels <= 64 && img.width <= 65535)
+      count_family<std::uint16_t>(img.levels->data(), img.width, img.height, levels, displacements,
+                                  task, out[task.image]);
+    else
+      count_family<std::uint32_t>(img.levels->data(), img.width, img.height, levels, displacements,
+                                  task, out[task.image]);
+  });
+  if (symmetric)
+    for (auto& set : out)
+      for (auto& g : set) symmetrise(g);
+  return out;
 }
 
 std::vector<Glcm> glcm_set(const std::vector<std::uint16_t>& quantised, int width, int height,
                            int levels, const std::vector<Displacement>& displacements,
                            bool symmetric, unsigned threads) {
-  check_levels(levels);
-  if (quantised.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
-    throw UsageError("the quantised image does not hold width × height values");
-  for (const auto& d : displacements) pair_range(width, height, d);  // fail before any work
-  std::vector<Glcm> out(displacements.size());
-  detail::parallel_for(displacements.size(), threads, [&](std::size_t k) {
-    thread_local std::vector<std::uint32_t> scratch;
-    out[k] =
-        count_one(quantised.data(), width, height, levels, displacements[k], symmetric, scratch);
-  });
-  return out;
+  return glcm_sets({{&quantised, width, height}}, levels, displacements, symmetric, threads)[0];
+}
+
+Glcm glcm(const LumaImage& image, int levels, Displacement d, bool symmetric) {
+  const auto q = quantise(image, levels);
+  return glcm_set(q, image.width, image.height, levels, {d}, symmetric, 1)[0];
 }
 
 }  // namespace percept::metrics

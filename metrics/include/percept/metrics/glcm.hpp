@@ -40,4 +40,14 @@ std::vector<Glcm> glcm_set(const std::vector<std::uint16_t>& quantised, int widt
                            int levels, const std::vector<Displacement>& displacements,
                            bool symmetric = false, unsigned threads = 0);
 
+// Several images at once (ACE: original and distorted), sharing the threads: result[image][k].
+struct QuantisedImage {
+  const std::vector<std::uint16_t>* levels;  // width × height values < G
+  int width = 0;
+  int height = 0;
+};
+std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& images, int levels,
+                                         const std::vector<Displacement>& displacements,
+                                         bool symmetric = false, unsigned threads = 0);
+
 }  // namespace percept::metrics
