@@ -12,6 +12,8 @@ add_library(percept_metrics
   iqa/ssim.cpp
   iqa/uqi.cpp
   iqa/vifp.cpp
+  iqa/vif.cpp
+  iqa/steerable_pyramid.cpp
   iqa/wsnr.cpp
   batch/manifest_pairs.cpp
   batch/run_batch.cpp
@@ -23,4 +25,5 @@ add_library(percept_metrics
 target_include_directories(percept_metrics PUBLIC include)
 target_link_libraries(percept_metrics
   PUBLIC percept_core
-  PRIVATE percept_warnings OpenImageIO::OpenImageIO opencv_core Threads::Threads)
+  PRIVATE percept_warnings OpenImageIO::OpenImageIO opencv_core Eigen3::Eigen
+  Threads::Threads)

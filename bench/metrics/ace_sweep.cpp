@@ -3,7 +3,9 @@
 // blended with its own octave, α = 0 … 0.5. For each setting: run time on a 1024² pair, ACE at
 // α = 0.3, Pearson r of ACE(α) with the default setting's ACE(α) (does the setting rank the
 // distortions the same way?), and the coefficient of variation of ACE over 8 crops of 256²
-// (how stable the value is on less texture).
+// (how stable the value is on less texture), and the sampling floor: ACE between two different
+// 256² crops of the undistorted texture, against the α = 0.3 signal on 256² crops (a setting is
+// only useful while signal / floor stays well above 1).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -65,7 +67,7 @@ int main() {
   const auto reference = series(AceOptions{});
   std::printf(
       "| G | TNX | TNY | T_NGLC | ms (1024² pair) | ACE α=0.3 | r vs G=32,(4,4) | "
-      "crop CV α=0.3 |\n|---|---|---|---|---|---|---|---|\n");
+      "crop CV α=0.3 | floor 256² | signal/floor |\n|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& s : settings) {
     AceOptions o;
     o.levels = s.g, o.tnx = s.tnx, o.tny = s.tny;
@@ -86,7 +88,9 @@ int main() {
     m /= crops.size();
     for (double c : crops) sd += (c - m) * (c - m);
     sd = std::sqrt(sd / (crops.size() - 1));
-    std::printf("| %d | %d | %d | %d | %.1f | %.4f | %.4f | %.3f |\n", s.g, s.tnx, s.tny,
-                2 * s.tnx * s.tny + s.tnx + s.tny, ms, v[3], pearson(v, reference), sd / m);
+    const double floor = ace(crop(texture, 0, 0, 256), crop(texture, 512, 512, 256), o);
+    std::printf("| %d | %d | %d | %d | %.1f | %.4f | %.4f | %.3f | %.4f | %.2f |\n", s.g, s.tnx,
+                s.tny, 2 * s.tnx * s.tny + s.tnx + s.tny, ms, v[3], pearson(v, reference),
+                sd / m, floor, m / floor);
   }
 }

@@ -30,6 +30,15 @@ const std::vector<MetricSpec>& metric_specs() {
        "Sheikh & Bovik 2006 (vifp_mscale.m): 4 scales, Gaussian windows 17/9/5/3 with σ = N/5, "
        "σ²_n = 2; needs 41×41",
        vifp},
+      {"vif", "visual information fidelity (wavelet domain)",
+       "Sheikh & Bovik 2006 (vifvec.m): GSM on a 4-scale, 6-orientation steerable pyramid "
+       "(frequency-domain construction), 3×3 vectors, σ²_n = 0.4, two orientations per scale; "
+       "needs 65×65",
+       vif},
+      {"ifc", "information fidelity criterion in bits",
+       "Sheikh, Bovik & de Veciana 2005 (ifcvec.m): GSM on all 18 subbands of a 3-scale, "
+       "6-orientation steerable pyramid, no visual noise; needs 33×33",
+       ifc},
       {"wsnr", "CSF-weighted signal-to-noise ratio in dB",
        "Mitsa & Varkur 1993 as in MeTriX MuX: Mannos-Sakrison CSF flattened below 7.89 "
        "cycles/degree, diagonal dip w = 0.7, 60 cycles/degree at Nyquist",

@@ -63,9 +63,11 @@ struct Named {
   bool symmetric;
 };
 const std::vector<Named> metrics = {
-    {"psnr", psnr, INFINITY, true},  {"snr", snr, INFINITY, false}, {"ssim", ssim, 1.0, true},
-    {"msssim", msssim, 1.0, true},   {"uqi", uqi, 1.0, true},       {"vifp", vifp, 1.0, false},
-    {"wsnr", wsnr, INFINITY, false},
+    {"psnr", psnr, INFINITY, true},  {"snr", snr, INFINITY, false},
+    {"ssim", ssim, 1.0, true},       {"msssim", msssim, 1.0, true},
+    {"uqi", uqi, 1.0, true},         {"vifp", vifp, 1.0, false},
+    {"wsnr", wsnr, INFINITY, false}, {"vif", vif, 1.0, false},
+    {"ifc", ifc, NAN, false},  // unbounded: identical images give its maximum
 };
 
 }  // namespace
@@ -73,7 +75,9 @@ const std::vector<Named> metrics = {
 TEST(QualityMetrics, IdenticalImagesGiveTheIdealValue) {
   const auto a = texture(200, 180, 1);
   for (const auto& m : metrics) {
-    if (std::isinf(m.ideal))
+    if (std::isnan(m.ideal))
+      EXPECT_GT(m.f(a, a), m.f(a, add_noise(a, 1, 3))) << m.name;
+    else if (std::isinf(m.ideal))
       EXPECT_EQ(m.f(a, a), m.ideal) << m.name;
     else
       EXPECT_NEAR(m.f(a, a), m.ideal, 1e-9) << m.name;
@@ -111,6 +115,7 @@ TEST(QualityMetrics, SymmetricWhereTheFormulaIs) {
       EXPECT_NEAR(m.f(a, b), m.f(b, a), 1e-12) << m.name;
     }
   EXPECT_GT(std::abs(vifp(a, b) - vifp(b, a)), 1e-6);  // VIFP is not symmetric
+  EXPECT_GT(std::abs(vif(a, b) - vif(b, a)), 1e-6);
 }
 
 TEST(QualityMetrics, SizesAreChecked) {
@@ -125,6 +130,10 @@ TEST(QualityMetrics, SizesAreChecked) {
   EXPECT_THROW(vifp(texture(40, 80, 1), texture(40, 80, 1)), percept::UsageError);
   EXPECT_NO_THROW(vifp(texture(41, 41, 1), texture(41, 41, 2)));
   EXPECT_NO_THROW(ssim(texture(11, 11, 1), texture(11, 11, 2)));
+  EXPECT_THROW(vif(texture(64, 90, 1), texture(64, 90, 1)), percept::UsageError);
+  EXPECT_NO_THROW(vif(texture(65, 65, 1), texture(65, 65, 2)));
+  EXPECT_THROW(ifc(texture(32, 90, 1), texture(32, 90, 1)), percept::UsageError);
+  EXPECT_NO_THROW(ifc(texture(33, 33, 1), texture(33, 33, 2)));
 }
 
 TEST(QualityMetrics, ConstantImagesDoNotDivideByZero) {

@@ -39,4 +39,15 @@ double vifp(const LumaImage& ref, const LumaImage& dist);
 // degree at the Nyquist frequency; 10 log10(Σ|W·F(ref)|² / Σ|W·F(ref − dist)|²).
 double wsnr(const LumaImage& ref, const LumaImage& dist);
 
+// Wavelet-domain visual information fidelity (Sheikh & Bovik 2006, vifvec.m): Gaussian scale
+// mixture on a real steerable pyramid (frequency-domain construction, 4 scales, 6
+// orientations, of which orientations 3 and 6 per scale as vifvec.m evaluates), 3×3 vectors,
+// σ²_n = 0.4, window 2^lev + 1 for the distortion channel. Needs 65×65. 1 for identical images.
+double vif(const LumaImage& ref, const LumaImage& dist);
+
+// Information fidelity criterion (Sheikh, Bovik & de Veciana 2005, ifcvec.m): the same model on
+// all 18 subbands of a 3-scale, 6-orientation pyramid, without visual noise (σ² = 1e-10 keeps
+// identical images finite). In bits, unbounded above. Needs 33×33.
+double ifc(const LumaImage& ref, const LumaImage& dist);
+
 }  // namespace percept::metrics
