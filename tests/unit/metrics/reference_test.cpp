@@ -1,6 +1,8 @@
 // GLCM, ACE, Haralick features, PSNR, SNR and SSIM against the committed NumPy / scikit-image
 // 0.19 values of tests/fixtures/metrics/make_fixtures.py. Tolerances: GLCM counts exact;
-// normalised matrices, features and ACE 1e-12 relative; PSNR, SNR and SSIM 1e-7 relative.
+// normalised matrices, features and ACE 1e-12 relative; PSNR, SNR and SSIM 1e-7 relative;
+// MS-SSIM, UQI and VIFP against NumPy transliterations of msssim.m, img_qi.m and
+// vifp_mscale.m (same algorithm, other summation order): 1e-9 relative.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,6 +123,20 @@ TEST(MetricsReference, PsnrSnrSsimMatchScikitImage) {
     const double s = ssim(ref, dist);
     expect_close(s, c["ssim"], 1e-7, what + " ssim");
     worst_ssim = std::max(worst_ssim, std::abs(s - c["ssim"].get<double>()));
+    expect_close(uqi(ref, dist), c["uqi"], 1e-9, what + " uqi");
+    if (c.contains("vifp")) expect_close(vifp(ref, dist), c["vifp"], 1e-9, what + " vifp");
   }
   RecordProperty("worst_ssim_error", std::to_string(worst_ssim));
+}
+
+TEST(MetricsReference, MsssimUqiVifpMatchTheMatlabAlgorithms) {
+  const auto& ref = image("msssim_ref_177x183");
+  ASSERT_EQ(reference()["msssim"].size(), 3u);
+  for (const auto& c : reference()["msssim"]) {
+    const std::string what = c["kind"];
+    const auto dist = make_luma(ref.width, ref.height, c["dist"].get<std::vector<double>>(), 8);
+    expect_close(msssim(ref, dist), c["msssim"], 1e-9, what + " msssim");
+    expect_close(uqi(ref, dist), c["uqi"], 1e-9, what + " uqi");
+    expect_close(vifp(ref, dist), c["vifp"], 1e-9, what + " vifp");
+  }
 }
