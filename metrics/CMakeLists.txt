@@ -15,6 +15,7 @@ add_library(percept_metrics
   iqa/vif.cpp
   iqa/steerable_pyramid.cpp
   iqa/wsnr.cpp
+  iqa/nqm.cpp
   batch/manifest_pairs.cpp
   batch/run_batch.cpp
   cli/register.cpp

@@ -24,8 +24,8 @@ void register_commands(CLI::App& app) {
   cli_detail::add_glcm(*metric);
   cli_detail::add_ace(*metric);
   cli_detail::add_quality(*metric);
-  for (const char* name : {"nqm", "vsnr"})
-    cli::add_unbuilt_verb(*metric, name, "full-reference quality metric", 4);
+  cli::add_unbuilt_verb(*metric, "vsnr", "visual signal-to-noise ratio (Chandler & Hemami 2007)",
+                        4);
   cli_detail::add_batch(*metric);
   cli::add_unbuilt_verb(*metric, "temporal", "temporal coherence of a frame sequence", 10);
 }

@@ -39,9 +39,14 @@ const std::vector<MetricSpec>& metric_specs() {
        "Sheikh, Bovik & de Veciana 2005 (ifcvec.m): GSM on all 18 subbands of a 3-scale, "
        "6-orientation steerable pyramid, no visual noise; needs 33×33",
        ifc},
+      {"nqm", "noise quality measure in dB",
+       "Damera-Venkata et al. 2000 as MeTriX MuX nqm_modified.m: cosine-log filter bank, Peli "
+       "contrast, masking, CSF thresholds, viewing angle 1/3.5 rad",
+       nqm},
       {"wsnr", "CSF-weighted signal-to-noise ratio in dB",
-       "Mitsa & Varkur 1993 as in MeTriX MuX: Mannos-Sakrison CSF flattened below 7.89 "
-       "cycles/degree, diagonal dip w = 0.7, 60 cycles/degree at Nyquist",
+       "Mitsa & Varkur 1993 as MeTriX MuX wsnr_modified.m: error spectrum weighted by the "
+       "Mannos-Sakrison CSF flattened below 7.89 cycles/degree, diagonal dip w = 0.7, 60 "
+       "cycles/degree at Nyquist",
        wsnr},
   };
   return specs;

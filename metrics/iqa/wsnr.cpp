@@ -1,6 +1,8 @@
 // CSF-weighted SNR with the contrast sensitivity function of Damera-Venkata's halftoning
 // toolbox (used by MeTriX MuX): Mannos-Sakrison, flattened below its peak, with the 3 dB
 // diagonal dip of w = 0.7, on a grid of nfreq = 60 cycles/degree at the vertical Nyquist limit.
+// As in MeTriX MuX's wsnr_modified.m, only the error spectrum is weighted; the signal power
+// is the plain Σ|FFT(ref)|².
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -26,7 +28,7 @@ double csf(int c, int r, int width, int height) {
 }
 
 // Σ |CSF · FFT(plane)|² with the CSF laid out as fftshift places it.
-double weighted_power(const cv::Mat& plane) {
+double weighted_power(const cv::Mat& plane, bool weighted) {
   cv::Mat spectrum;
   cv::dft(plane, spectrum, cv::DFT_COMPLEX_OUTPUT);
   const int w = plane.cols, h = plane.rows;
@@ -36,7 +38,7 @@ double weighted_power(const cv::Mat& plane) {
     const int sr = (r + h / 2) % h;
     for (int c = 0; c < w; ++c) {
       const int sc = (c + w / 2) % w;
-      const double k = csf(sc, sr, w, h);
+      const double k = weighted ? csf(sc, sr, w, h) : 1.0;
       sum += k * k * (row[c][0] * row[c][0] + row[c][1] * row[c][1]);
     }
   }
@@ -56,7 +58,8 @@ double wsnr(const LumaImage& ref, const LumaImage& dist) {
       identical = identical && ref.at(x, y) == dist.at(x, y);
     }
   if (identical) return std::numeric_limits<double>::infinity();
-  return 10 * std::log10(weighted_power(r) / weighted_power(e));
+  // As metrix_wsnr: the signal power is not weighted, only the error.
+  return 10 * std::log10(weighted_power(r, false) / weighted_power(e, true));
 }
 
 }  // namespace percept::metrics

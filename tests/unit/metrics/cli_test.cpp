@@ -191,7 +191,7 @@ TEST(MetricCli, BadInputGivesOneClearSentence) {
       {{"metric", "ace", tiny4.string(), a.string()}, 2, "leaves no pixel pair"},
       {{"metric", "glcm", a.string(), "--levels", "1"}, 2, "between 2 and 65536"},
       {{"metric", "ace", a.string(), b.string(), "--raw-counts"}, 2, "same size"},
-      {{"metric", "nqm", a.string(), a.string()}, 2, "not built yet"},
+      {{"metric", "vsnr", a.string(), a.string()}, 2, "not built yet"},
   };
   for (const auto& c : cases) {
     const auto r = run_percept(c.args);

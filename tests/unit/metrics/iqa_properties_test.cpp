@@ -63,10 +63,9 @@ struct Named {
   bool symmetric;
 };
 const std::vector<Named> metrics = {
-    {"psnr", psnr, INFINITY, true},  {"snr", snr, INFINITY, false},
-    {"ssim", ssim, 1.0, true},       {"msssim", msssim, 1.0, true},
-    {"uqi", uqi, 1.0, true},         {"vifp", vifp, 1.0, false},
-    {"wsnr", wsnr, INFINITY, false}, {"vif", vif, 1.0, false},
+    {"psnr", psnr, INFINITY, true},  {"snr", snr, INFINITY, false}, {"ssim", ssim, 1.0, true},
+    {"msssim", msssim, 1.0, true},   {"uqi", uqi, 1.0, true},       {"vifp", vifp, 1.0, false},
+    {"wsnr", wsnr, INFINITY, false}, {"vif", vif, 1.0, false},      {"nqm", nqm, INFINITY, false},
     {"ifc", ifc, NAN, false},  // unbounded: identical images give its maximum
 };
 

@@ -2,7 +2,8 @@
 // 0.19 values of tests/fixtures/metrics/make_fixtures.py. Tolerances: GLCM counts exact;
 // normalised matrices, features and ACE 1e-12 relative; PSNR, SNR and SSIM 1e-7 relative;
 // MS-SSIM, UQI and VIFP against NumPy transliterations of msssim.m, img_qi.m and
-// vifp_mscale.m (same algorithm, other summation order): 1e-9 relative.
+// vifp_mscale.m, and of MeTriX MuX's nqm_modified.m and wsnr_modified.m (same algorithm,
+// other summation order): 1e-9 relative.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -125,11 +126,19 @@ TEST(MetricsReference, PsnrSnrSsimMatchScikitImage) {
     worst_ssim = std::max(worst_ssim, std::abs(s - c["ssim"].get<double>()));
     expect_close(uqi(ref, dist), c["uqi"], 1e-9, what + " uqi");
     if (c.contains("vifp")) expect_close(vifp(ref, dist), c["vifp"], 1e-9, what + " vifp");
+    if (c.contains("wsnr")) {
+      if (c["wsnr"].is_null())
+        EXPECT_EQ(wsnr(ref, dist), INFINITY) << what;
+      else
+        expect_close(wsnr(ref, dist), c["wsnr"], 1e-9, what + " wsnr");
+    }
+    if (c.contains("nqm") && !c["nqm"].is_null())
+      expect_close(nqm(ref, dist), c["nqm"], 1e-9, what + " nqm");
   }
   RecordProperty("worst_ssim_error", std::to_string(worst_ssim));
 }
 
-TEST(MetricsReference, MsssimUqiVifpMatchTheMatlabAlgorithms) {
+TEST(MetricsReference, MsssimUqiVifpNqmWsnrMatchTheMatlabAlgorithms) {
   const auto& ref = image("msssim_ref_177x183");
   ASSERT_EQ(reference()["msssim"].size(), 3u);
   for (const auto& c : reference()["msssim"]) {
@@ -138,5 +147,7 @@ TEST(MetricsReference, MsssimUqiVifpMatchTheMatlabAlgorithms) {
     expect_close(msssim(ref, dist), c["msssim"], 1e-9, what + " msssim");
     expect_close(uqi(ref, dist), c["uqi"], 1e-9, what + " uqi");
     expect_close(vifp(ref, dist), c["vifp"], 1e-9, what + " vifp");
+    expect_close(nqm(ref, dist), c["nqm"], 1e-9, what + " nqm");
+    expect_close(wsnr(ref, dist), c["wsnr"], 1e-9, what + " wsnr");
   }
 }

@@ -36,7 +36,8 @@ double vifp(const LumaImage& ref, const LumaImage& dist);
 // CSF-weighted SNR (Mitsa & Varkur 1993; MeTriX MuX metrix_wsnr): the error and the
 // reference spectra are weighted by the Mannos-Sakrison CSF
 // 2.6 (0.0192 + 0.114 f) exp(-(0.114 f)^1.1), f in cycles/degree with a peak of 60 cycles per
-// degree at the Nyquist frequency; 10 log10(Σ|W·F(ref)|² / Σ|W·F(ref − dist)|²).
+// degree at the vertical Nyquist frequency; 10 log10(Σ|F(ref)|² / Σ|W·F(ref − dist)|²) (only the
+// error is weighted, as metrix_wsnr). +inf for identical images.
 double wsnr(const LumaImage& ref, const LumaImage& dist);
 
 // Wavelet-domain visual information fidelity (Sheikh & Bovik 2006, vifvec.m): Gaussian scale
@@ -49,5 +50,10 @@ double vif(const LumaImage& ref, const LumaImage& dist);
 // all 18 subbands of a 3-scale, 6-orientation pyramid, without visual noise (σ² = 1e-10 keeps
 // identical images finite). In bits, unbounded above. Needs 33×33.
 double ifc(const LumaImage& ref, const LumaImage& dist);
+
+// Noise quality measure (Damera-Venkata et al. 2000, MeTriX MuX nqm_modified.m): Peli contrast
+// pyramid, masking and CSF thresholds at a viewing angle of 1/3.5 rad; in dB, +inf for
+// identical images. Needs 8×8.
+double nqm(const LumaImage& ref, const LumaImage& dist);
 
 }  // namespace percept::metrics
