@@ -9,20 +9,28 @@ namespace percept::metrics::cli_detail {
 
 void add_quality(CLI::App& metric) {
   for (const auto& spec : metric_specs()) {
-    if (spec.name == "ace") continue;  // has its own options (ace_command.cpp)
+    if (spec.name == "ace" || !spec.subverb) continue;  // ace: ace_command.cpp
     struct Args {
-      std::string ref, dist;
+      std::string ref, dist, variant = "wang2003";
     };
     auto args = std::make_shared<Args>();
     CLI::App* sub =
         cli::add_verb(metric, spec.name, spec.summary + ". Follows " + spec.reference + ".");
     sub->add_option("REF", args->ref, "Reference image (PNG 8/16-bit, EXR)")->required();
     sub->add_option("DIST", args->dist, "Distorted image, same size")->required();
+    if (spec.name == "msssim")
+      sub->add_option("--variant", args->variant,
+                      "wang2003 (msssim.m) or ssim_mscale_new (valid 2×2 mean, unweighted last "
+                      "scale)")
+          ->check(CLI::IsMember({"wang2003", "ssim_mscale_new"}))
+          ->capture_default_str();
     const MetricSpec* s = &spec;
     sub->callback([args, s] {
       const auto ref = read_luma(args->ref);
       const auto dist = read_luma(args->dist);
-      const double value = s->compute(ref, dist);
+      const MetricSpec* chosen = s;
+      if (args->variant == "ssim_mscale_new") chosen = find_metric("msssim_mscale_new");
+      const double value = chosen->compute(ref, dist);
       cli::print_result({{s->name, value}}, format_number(value));
     });
   }

@@ -6,6 +6,10 @@
 namespace percept::metrics {
 namespace {
 double default_ace(const LumaImage& a, const LumaImage& b) { return ace(a, b); }
+double msssim_wang(const LumaImage& a, const LumaImage& b) { return msssim(a, b); }
+double msssim_mscale_new(const LumaImage& a, const LumaImage& b) {
+  return msssim(a, b, MsssimVariant::ssim_mscale_new);
+}
 }  // namespace
 
 const std::vector<MetricSpec>& metric_specs() {
@@ -22,8 +26,12 @@ const std::vector<MetricSpec>& metric_specs() {
        ssim},
       {"msssim", "multi-scale structural similarity index",
        "Wang, Simoncelli & Bovik 2003 (msssim.m): 5 scales, weights 0.0448 0.2856 0.3001 0.2363 "
-       "0.1333, 2×2 mean filter and decimation; needs 176×176",
-       msssim},
+       "0.1333, 2×2 mean filter and decimation; needs 176×176 (--variant ssim_mscale_new: "
+       "valid 2×2 mean and an unweighted last scale, as ssim_mscale_new.m)",
+       msssim_wang},
+      {"msssim_mscale_new", "MS-SSIM as ssim_mscale_new.m computes it (batch column)",
+       "ssim_mscale_new.m: 2×2 mean over valid positions only, last scale's SSIM unweighted",
+       msssim_mscale_new, false},
       {"uqi", "universal quality index",
        "Wang & Bovik 2002 (img_qi.m): 8×8 sliding window, step 1, mean of the quality map", uqi},
       {"vifp", "pixel-domain visual information fidelity",

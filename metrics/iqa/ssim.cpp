@@ -40,6 +40,20 @@ detail::Plane halve(const detail::Plane& in) {
   return out;
 }
 
+// 2×2 mean over the valid positions, then decimation (ssim_mscale_new.m: filter2 'valid',
+// x(1:2:M-1, 1:2:N-1)): floor(size / 2), no border.
+detail::Plane halve_valid(const detail::Plane& in) {
+  const int ow = in.width / 2, oh = in.height / 2;
+  detail::Plane out{ow, oh, std::vector<double>(static_cast<std::size_t>(ow) * oh)};
+  for (int r = 0; r < oh; ++r) {
+    const double* a = in.row(2 * r);
+    const double* b = in.row(2 * r + 1);
+    for (int c = 0; c < ow; ++c)
+      out.row(r)[c] = (a[2 * c] + a[2 * c + 1] + b[2 * c] + b[2 * c + 1]) / 4;
+  }
+  return out;
+}
+
 }  // namespace
 
 double ssim(const LumaImage& ref, const LumaImage& dist) {
@@ -47,18 +61,21 @@ double ssim(const LumaImage& ref, const LumaImage& dist) {
   return ssim_and_cs(detail::to_plane(ref), detail::to_plane(dist), ref.peak())[0];
 }
 
-double msssim(const LumaImage& ref, const LumaImage& dist) {
+double msssim(const LumaImage& ref, const LumaImage& dist, MsssimVariant variant) {
   detail::check_pair(ref, dist, 176, "MS-SSIM");
+  const bool mscale_new = variant == MsssimVariant::ssim_mscale_new;
   static constexpr std::array<double, 5> weights{0.0448, 0.2856, 0.3001, 0.2363, 0.1333};
   auto x = detail::to_plane(ref), y = detail::to_plane(dist);
   double result = 1;
   for (std::size_t s = 0; s < weights.size(); ++s) {
     const auto [mssim, mcs] = ssim_and_cs(x, y, ref.peak());
-    const double term = s + 1 < weights.size() ? mcs : mssim;
-    result *= std::pow(std::max(term, 0.0), weights[s]);
     if (s + 1 < weights.size()) {
-      x = halve(x);
-      y = halve(y);
+      result *= std::pow(std::max(mcs, 0.0), weights[s]);
+      x = mscale_new ? halve_valid(x) : halve(x);
+      y = mscale_new ? halve_valid(y) : halve(y);
+    } else {
+      // ssim_mscale_new.m multiplies by the last scale's SSIM without its weight.
+      result *= mscale_new ? std::max(mssim, 0.0) : std::pow(std::max(mssim, 0.0), weights[s]);
     }
   }
   return result;

@@ -201,6 +201,20 @@ TEST(MetricCli, BadInputGivesOneClearSentence) {
   }
 }
 
+TEST(MetricCli, MsssimVariantFlag) {
+  const auto a = gray_png("ms_a.png", 180, 176, 31), b = gray_png("ms_b.png", 180, 176, 32);
+  const auto la = percept::metrics::make_luma(180, 176, texture(180, 176, 31));
+  const auto lb = percept::metrics::make_luma(180, 176, texture(180, 176, 32));
+  auto j = json_of(run_percept({"metric", "msssim", a.string(), b.string(), "--json"}));
+  EXPECT_EQ(j["msssim"].get<double>(), percept::metrics::msssim(la, lb));
+  j = json_of(run_percept(
+      {"metric", "msssim", a.string(), b.string(), "--variant", "ssim_mscale_new", "--json"}));
+  EXPECT_EQ(j["msssim"].get<double>(),
+            percept::metrics::msssim(la, lb, percept::metrics::MsssimVariant::ssim_mscale_new));
+  EXPECT_EQ(run_percept({"metric", "msssim", a.string(), b.string(), "--variant", "x"}).exit_code,
+            2);
+}
+
 TEST(MetricCli, HelpNamesThePaper) {
   const auto r = run_percept({"metric", "msssim", "--help"});
   EXPECT_EQ(r.exit_code, 0);

@@ -63,9 +63,20 @@ struct Named {
   bool symmetric;
 };
 const std::vector<Named> metrics = {
-    {"psnr", psnr, INFINITY, true},  {"snr", snr, INFINITY, false}, {"ssim", ssim, 1.0, true},
-    {"msssim", msssim, 1.0, true},   {"uqi", uqi, 1.0, true},       {"vifp", vifp, 1.0, false},
-    {"wsnr", wsnr, INFINITY, false}, {"vif", vif, 1.0, false},      {"nqm", nqm, INFINITY, false},
+    {"psnr", psnr, INFINITY, true},
+    {"snr", snr, INFINITY, false},
+    {"ssim", ssim, 1.0, true},
+    {"msssim", [](const LumaImage& a, const LumaImage& b) { return msssim(a, b); }, 1.0, true},
+    {"uqi", uqi, 1.0, true},
+    {"vifp", vifp, 1.0, false},
+    {"wsnr", wsnr, INFINITY, false},
+    {"vif", vif, 1.0, false},
+    {"nqm", nqm, INFINITY, false},
+    {"msssim_mscale_new",
+     [](const LumaImage& a, const LumaImage& b) {
+       return msssim(a, b, MsssimVariant::ssim_mscale_new);
+     },
+     1.0, true},
     {"ifc", ifc, NAN, false},  // unbounded: identical images give its maximum
 };
 

@@ -145,6 +145,9 @@ TEST(MetricsReference, MsssimUqiVifpNqmWsnrMatchTheMatlabAlgorithms) {
     const std::string what = c["kind"];
     const auto dist = make_luma(ref.width, ref.height, c["dist"].get<std::vector<double>>(), 8);
     expect_close(msssim(ref, dist), c["msssim"], 1e-9, what + " msssim");
+    expect_close(msssim(ref, dist, MsssimVariant::ssim_mscale_new), c["msssim_mscale_new"], 1e-9,
+                 what + " msssim ssim_mscale_new");
+    EXPECT_NE(c["msssim"].get<double>(), c["msssim_mscale_new"].get<double>());
     expect_close(uqi(ref, dist), c["uqi"], 1e-9, what + " uqi");
     expect_close(vifp(ref, dist), c["vifp"], 1e-9, what + " vifp");
     expect_close(nqm(ref, dist), c["nqm"], 1e-9, what + " nqm");

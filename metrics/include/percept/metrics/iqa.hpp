@@ -21,7 +21,12 @@ double ssim(const LumaImage& ref, const LumaImage& dist);
 // contrast-structure at scales 1-4, full SSIM at scale 5; between scales a 2×2 mean filter
 // (symmetric border) and decimation by 2, as in Wang's msssim.m. Negative terms are clamped
 // to 0 (as tf.image.ssim_multiscale does) instead of giving a complex power. Needs 176×176.
-double msssim(const LumaImage& ref, const LumaImage& dist);
+// ssim_mscale_new: the variant of Wang's ssim_mscale_new.m (the MS-SSIM routine MeTriX-era
+// code calls): 2×2 mean over valid positions only (sizes floor(n/2)), and the last scale's
+// SSIM multiplied in without its weight 0.1333.
+enum class MsssimVariant { wang2003, ssim_mscale_new };
+double msssim(const LumaImage& ref, const LumaImage& dist,
+              MsssimVariant variant = MsssimVariant::wang2003);
 
 // Wang & Bovik 2002 universal quality index: 8×8 sliding window (step 1), mean of
 // Q = 4 σxy μx μy / ((σx² + σy²)(μx² + μy²)) with the special cases of img_qi.m (flat windows:

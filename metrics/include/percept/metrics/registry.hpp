@@ -12,9 +12,11 @@ struct MetricSpec {
   std::string summary;    // one line for --help
   std::string reference;  // the paper and the convention followed, for --help
   double (*compute)(const LumaImage& ref, const LumaImage& dist);
+  bool subverb = true;  // false: a batch column only (a variant reached by a subverb's flag)
 };
 
-// psnr, snr, ssim, msssim, uqi, vifp, wsnr and ace (default G = 32, TNX = TNY = 4).
+// ace (G = 32, TNX = TNY = 4), psnr, snr, ssim, msssim, msssim_mscale_new, uqi, vifp, vif,
+// ifc, nqm, wsnr.
 const std::vector<MetricSpec>& metric_specs();
 
 // nullptr when `name` is not a metric of metric_specs().
