@@ -90,7 +90,7 @@ int main() {
     sd = std::sqrt(sd / (crops.size() - 1));
     const double floor = ace(crop(texture, 0, 0, 256), crop(texture, 512, 512, 256), o);
     std::printf("| %d | %d | %d | %d | %.1f | %.4f | %.4f | %.3f | %.4f | %.2f |\n", s.g, s.tnx,
-                s.tny, 2 * s.tnx * s.tny + s.tnx + s.tny, ms, v[3], pearson(v, reference),
-                sd / m, floor, m / floor);
+                s.tny, 2 * s.tnx * s.tny + s.tnx + s.tny, ms, v[3], pearson(v, reference), sd / m,
+                floor, m / floor);
   }
 }

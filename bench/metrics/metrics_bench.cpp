@@ -7,6 +7,7 @@
 #include "percept/metrics/ace.hpp"
 #include "percept/metrics/glcm.hpp"
 #include "percept/metrics/iqa.hpp"
+#include "percept/metrics/registry.hpp"
 
 namespace {
 using namespace percept::metrics;
@@ -60,13 +61,12 @@ void BM_Ssim(benchmark::State& state) {
 BENCHMARK(BM_Ssim)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Quality(benchmark::State& state) {
-  using F = double (*)(const LumaImage&, const LumaImage&);
-  static const F f[] = {psnr, msssim, uqi, vifp, wsnr};
-  static const char* names[] = {"psnr", "msssim", "uqi", "vifp", "wsnr"};
-  state.SetLabel(names[state.range(0)]);
-  for (auto _ : state) benchmark::DoNotOptimize(f[state.range(0)](image_a(), image_b()));
+  static const char* names[] = {"psnr", "msssim", "uqi", "vifp", "vif", "ifc", "nqm", "wsnr"};
+  const MetricSpec* spec = find_metric(names[state.range(0)]);
+  state.SetLabel(spec->name);
+  for (auto _ : state) benchmark::DoNotOptimize(spec->compute(image_a(), image_b()));
 }
-BENCHMARK(BM_Quality)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Quality)->DenseRange(0, 7)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
