@@ -17,6 +17,18 @@ void check_levels(int levels) {
                      std::to_string(levels));
 }
 
+// The matrices are dense (G² 64-bit counts each): refuse sets that cannot fit in memory
+// before allocating them.
+void check_memory(int levels, std::size_t matrices) {
+  const double bytes = static_cast<double>(levels) * levels * 8.0 * static_cast<double>(matrices);
+  constexpr double limit = 4.0 * 1024 * 1024 * 1024;
+  if (bytes > limit)
+    throw UsageError(std::to_string(matrices) +
+                     " co-occurrence matrices of G = " + std::to_string(levels) + " levels need " +
+                     std::to_string(static_cast<long long>(bytes / (1024.0 * 1024 * 1024))) +
+                     " GiB (more than 4 GiB); use fewer gray levels");
+}
+
 // The pixel pairs of one displacement: reference pixels x in [x0, x1), y in [y0, y1).
 struct PairRange {
   int x0, x1, y0, y1;
@@ -189,6 +201,7 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
                                          const std::vector<Displacement>& displacements,
                                          bool symmetric, unsigned threads) {
   check_levels(levels);
+  check_memory(levels, images.size() * displacements.size());
   const std::size_t cells = static_cast<std::size_t>(levels) * levels;
   std::vector<std::vector<Glcm>> out(images.size());
   std::vector<Task> tasks;

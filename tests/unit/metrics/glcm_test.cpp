@@ -79,6 +79,15 @@ TEST(Glcm, QuantisationOf16BitAndFloatImages) {
   EXPECT_THROW(quantise(f, 65537), percept::UsageError);
 }
 
+TEST(Glcm, MatricesTooLargeForMemoryAreRefused) {
+  const auto img = random_image(20, 20, 1, 16);
+  EXPECT_NO_THROW(glcm(img, 1024, {1, 0}));  // 8 MiB
+  EXPECT_THROW(glcm(img, 65536, {1, 0}), percept::UsageError);
+  AceOptions o;
+  o.levels = 8192;  // 80 matrices of 512 MiB
+  EXPECT_THROW(ace(img, img, o), percept::UsageError);
+}
+
 TEST(Glcm, DisplacementLargerThanImageIsRefused) {
   const auto img = random_image(5, 4, 1);
   EXPECT_THROW(glcm(img, 8, {5, 0}), percept::UsageError);
