@@ -40,12 +40,12 @@ const std::vector<MetricSpec>& metric_specs() {
        vifp},
       {"vif", "visual information fidelity (wavelet domain)",
        "Sheikh & Bovik 2006 (vifvec.m): GSM on a 4-scale, 6-orientation steerable pyramid "
-       "(frequency-domain construction), 3×3 vectors, σ²_n = 0.4, two orientations per scale; "
-       "needs 65×65",
+       "(frequency-domain construction), 3×3 vectors, σ²_n = 0.4, the 0 and π/2 bands of each "
+       "scale; needs 65×65",
        vif},
-      {"ifc", "information fidelity criterion in bits",
-       "Sheikh, Bovik & de Veciana 2005 (ifcvec.m): GSM on all 18 subbands of a 3-scale, "
-       "6-orientation steerable pyramid, no visual noise; needs 33×33",
+      {"ifc", "information fidelity criterion in bits per pixel",
+       "Sheikh, Bovik & de Veciana 2005 (ifcvec.m): the VIF model and subbands without visual "
+       "noise, bits per pixel; needs 65×65",
        ifc},
       {"nqm", "noise quality measure in dB",
        "Damera-Venkata et al. 2000 as MeTriX MuX nqm_modified.m: cosine-log filter bank, Peli "

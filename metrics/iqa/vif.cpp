@@ -15,6 +15,11 @@ namespace {
 
 constexpr int M = 3;
 constexpr double tol = 1e-15;
+// vifvec.m and ifcvec.m evaluate subbands [4 7 10 … 25] of ind2wtree, which lists the pyramid
+// coarse to fine with the orientations of each level reversed: orientations 1 and 4 of 6
+// (1-based), i.e. 0 and π/2, at each of the 4 levels.
+constexpr int kOrientations[] = {0, 3};
+constexpr int kLevels = 4;
 
 // Reflection without repeating the edge sample (matlabPyrTools 'reflect1').
 int reflect1(int i, int n) {
@@ -120,13 +125,13 @@ double sum_inner(const BlockField& f, int winsize, Term term) {
 double vif(const LumaImage& ref, const LumaImage& dist) {
   detail::check_pair(ref, dist, 65, "VIF");
   constexpr double sigma_nsq = 0.4;
-  constexpr int levels = 4;
-  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), levels, 6);
-  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), levels, 6);
+  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6);
+  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6);
   double num = 0, den = 0;
-  for (int level = 0; level < levels; ++level) {
-    const int winsize = (1 << (levels - level)) + 1;  // 17 at the finest level … 3 at the coarsest
-    for (int b : {2, 5}) {  // the two orientations per scale that vifvec.m evaluates
+  for (int level = 0; level < kLevels; ++level) {
+    // 2^lev + 1 with lev = 1 at the coarsest level: 17 at the finest … 3 at the coarsest.
+    const int winsize = (1 << (kLevels - level)) + 1;
+    for (int b : kOrientations) {
       const auto f = estimate(pr.bands[level][b], pd.bands[level][b], winsize);
       num += sum_inner(f, winsize, [](double g, double vv, double ss, double l) {
         return std::log2(1 + g * g * ss * l / (vv + sigma_nsq));
@@ -140,22 +145,21 @@ double vif(const LumaImage& ref, const LumaImage& dist) {
 }
 
 double ifc(const LumaImage& ref, const LumaImage& dist) {
-  detail::check_pair(ref, dist, 33, "IFC");
-  constexpr double sigma_nsq = 1e-10;  // keeps identical images finite
-  constexpr int levels = 3;
-  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), levels, 6);
-  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), levels, 6);
+  detail::check_pair(ref, dist, 65, "IFC");
+  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6);
+  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6);
   double total = 0;
-  for (int level = 0; level < levels; ++level) {
-    const int winsize = (1 << (levels - level)) + 1;
-    for (int b = 0; b < 6; ++b) {
+  for (int level = 0; level < kLevels; ++level) {
+    const int winsize = (1 << (kLevels - level)) + 1;
+    for (int b : kOrientations) {
       const auto f = estimate(pr.bands[level][b], pd.bands[level][b], winsize);
       total += sum_inner(f, winsize, [](double g, double vv, double ss, double l) {
-        return std::log2(1 + g * g * ss * l / (vv + sigma_nsq));
+        return std::log2(1 + g * g * ss * l / (vv + 1e-10));  // ifcvec.m's zero-variance guard
       });
     }
   }
-  return total;
+  // ifcvec.m: "normalize to size of the image".
+  return total / (static_cast<double>(ref.width) * ref.height);
 }
 
 }  // namespace percept::metrics

@@ -142,8 +142,8 @@ TEST(QualityMetrics, SizesAreChecked) {
   EXPECT_NO_THROW(ssim(texture(11, 11, 1), texture(11, 11, 2)));
   EXPECT_THROW(vif(texture(64, 90, 1), texture(64, 90, 1)), percept::UsageError);
   EXPECT_NO_THROW(vif(texture(65, 65, 1), texture(65, 65, 2)));
-  EXPECT_THROW(ifc(texture(32, 90, 1), texture(32, 90, 1)), percept::UsageError);
-  EXPECT_NO_THROW(ifc(texture(33, 33, 1), texture(33, 33, 2)));
+  EXPECT_THROW(ifc(texture(64, 90, 1), texture(64, 90, 1)), percept::UsageError);
+  EXPECT_NO_THROW(ifc(texture(65, 65, 1), texture(65, 65, 2)));
 }
 
 TEST(QualityMetrics, ConstantImagesDoNotDivideByZero) {

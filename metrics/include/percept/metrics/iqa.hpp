@@ -47,13 +47,14 @@ double wsnr(const LumaImage& ref, const LumaImage& dist);
 
 // Wavelet-domain visual information fidelity (Sheikh & Bovik 2006, vifvec.m): Gaussian scale
 // mixture on a real steerable pyramid (frequency-domain construction, 4 scales, 6
-// orientations, of which orientations 3 and 6 per scale as vifvec.m evaluates), 3×3 vectors,
-// σ²_n = 0.4, window 2^lev + 1 for the distortion channel. Needs 65×65. 1 for identical images.
+// orientations, of which the 0 and π/2 bands of each scale, the subbands vifvec.m selects),
+// 3×3 vectors, σ²_n = 0.4, window 2^lev + 1 for the distortion channel. Needs 65×65. 1 for
+// identical images.
 double vif(const LumaImage& ref, const LumaImage& dist);
 
-// Information fidelity criterion (Sheikh, Bovik & de Veciana 2005, ifcvec.m): the same model on
-// all 18 subbands of a 3-scale, 6-orientation pyramid, without visual noise (σ² = 1e-10 keeps
-// identical images finite). In bits, unbounded above. Needs 33×33.
+// Information fidelity criterion (Sheikh, Bovik & de Veciana 2005, ifcvec.m): the same model
+// and subbands without visual noise (1e-10 guards zero variance), in bits per pixel (ifcvec.m
+// divides by the image size); unbounded above. Needs 65×65.
 double ifc(const LumaImage& ref, const LumaImage& dist);
 
 // Noise quality measure (Damera-Venkata et al. 2000, MeTriX MuX nqm_modified.m): Peli contrast
