@@ -190,10 +190,14 @@ std::vector<std::uint16_t> quantise(const LumaImage& image, int levels) {
   const double scale = levels / image.range();
   const double top = levels - 1;
   std::vector<std::uint16_t> q(image.pixels.size());
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const double level = std::floor(image.pixels[i] * scale);
-    q[i] = static_cast<std::uint16_t>(std::clamp(level, 0.0, top));
-  }
+  // floor(v·scale) clamped to [0, G−1]: clamping first makes the conversion a truncation of a
+  // non-negative value, which is the floor (and vectorises).
+  constexpr std::size_t chunk = 1 << 16;
+  detail::parallel_for((q.size() + chunk - 1) / chunk, 0, [&](std::size_t c) {
+    const std::size_t end = std::min(q.size(), (c + 1) * chunk);
+    for (std::size_t i = c * chunk; i < end; ++i)
+      q[i] = static_cast<std::uint16_t>(std::clamp(image.pixels[i] * scale, 0.0, top));
+  });
   return q;
 }
 
