@@ -128,6 +128,17 @@ TEST(QualityMetrics, SymmetricWhereTheFormulaIs) {
   EXPECT_GT(std::abs(vif(a, b) - vif(b, a)), 1e-6);
 }
 
+TEST(QualityMetrics, VifExceedsOneForContrastEnhancement) {
+  // Sheikh & Bovik 2006: a linear contrast stretch without added noise carries more visual
+  // information than the reference, so VIF > 1 (the only metric here with that property).
+  const auto a = texture(160, 150, 11);
+  auto stretched = a;
+  for (auto& p : stretched.pixels) p = 128 + 1.3 * (p - 128);
+  EXPECT_GT(vif(a, stretched), 1.0);
+  EXPECT_GT(vifp(a, stretched), 1.0);
+  EXPECT_LT(ssim(a, stretched), 1.0);
+}
+
 TEST(QualityMetrics, SizesAreChecked) {
   const auto a = texture(200, 180, 1), b = texture(200, 181, 1);
   for (const auto& m : metrics) EXPECT_THROW(m.f(a, b), percept::UsageError) << m.name;
