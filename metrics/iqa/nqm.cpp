@@ -39,26 +39,41 @@ struct Bands {
   std::array<cv::Mat, 6> a;  // a[0] the low-pass l_0, a[1..5] the band-pass images
 };
 
-Bands decompose(const LumaImage& img) {
-  const int w = img.width, h = img.height;
-  cv::Mat in(h, w, CV_64F), spectrum;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) in.at<double>(y, x) = img.at(x, y);
-  cv::dft(in, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  Bands out;
-  for (int k = 0; k < 6; ++k) {
-    cv::Mat filtered = spectrum.clone();
-    for (int y = 0; y < h; ++y) {
-      // The grid of nqm_modified.m (−W/2 … W/2 − 1), laid out as fftshift places it.
-      const double gy = -h / 2.0 + ((y - h / 2) % h + h) % h;
-      for (int x = 0; x < w; ++x) {
-        const double gx = -w / 2.0 + ((x - w / 2) % w + w) % w;
-        filtered.at<cv::Vec2d>(y, x) *= bank(k, std::hypot(gx, gy));
-      }
+// The six filtered images of both inputs; the filter bank is evaluated once per frequency.
+std::array<Bands, 2> decompose(const LumaImage& ref, const LumaImage& dist) {
+  const int w = ref.width, h = ref.height;
+  cv::Mat spectra[2];
+  for (int m = 0; m < 2; ++m) {
+    const LumaImage& img = m == 0 ? ref : dist;
+    cv::Mat in(h, w, CV_64F);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) in.at<double>(y, x) = img.at(x, y);
+    cv::dft(in, spectra[m], cv::DFT_COMPLEX_OUTPUT);
+  }
+  // Radial grid distance of nqm_modified.m (−W/2 … W/2 − 1), laid out as fftshift places it.
+  std::vector<double> radius(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    const double gy = -h / 2.0 + ((y - h / 2) % h + h) % h;
+    for (int x = 0; x < w; ++x) {
+      const double gx = -w / 2.0 + ((x - w / 2) % w + w) % w;
+      radius[static_cast<std::size_t>(y) * w + x] = std::hypot(gx, gy);
     }
-    cv::Mat back;
-    cv::idft(filtered, back, cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
-    cv::extractChannel(back, out.a[k], 0);
+  }
+  std::array<Bands, 2> out;
+  cv::Mat filtered(h, w, CV_64FC2), back;
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> gain(radius.size());
+    for (std::size_t i = 0; i < radius.size(); ++i) gain[i] = bank(k, radius[i]);
+    for (int m = 0; m < 2; ++m) {
+      for (int y = 0; y < h; ++y) {
+        const auto* src = spectra[m].ptr<cv::Vec2d>(y);
+        auto* dst = filtered.ptr<cv::Vec2d>(y);
+        const double* g = gain.data() + static_cast<std::size_t>(y) * w;
+        for (int x = 0; x < w; ++x) dst[x] = src[x] * g[x];
+      }
+      cv::idft(filtered, back, cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
+      cv::extractChannel(back, out[m].a[k], 0);
+    }
   }
   return out;
 }
@@ -68,7 +83,9 @@ Bands decompose(const LumaImage& img) {
 double nqm(const LumaImage& ref, const LumaImage& dist) {
   detail::check_pair(ref, dist, 8, "NQM");
   const double viewing_angle = 1 / 3.5 * 180 / std::numbers::pi;  // degrees
-  const Bands o = decompose(ref), d = decompose(dist);
+  const auto both = decompose(ref, dist);
+  const Bands& o = both[0];
+  const Bands& d = both[1];
   const int n = ref.width * ref.height;
   std::vector<double> y1(static_cast<std::size_t>(n), 0.0), y2(y1.size(), 0.0);
   std::vector<double> lo_o(y1.size()), lo_d(y1.size());

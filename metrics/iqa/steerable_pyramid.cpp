@@ -1,5 +1,6 @@
 #include "steerable_pyramid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -61,7 +62,8 @@ double transition(double x, double x0, bool low) {
 
 }  // namespace
 
-SteerablePyramid steerable_pyramid(const Plane& image, int levels, int orientations) {
+SteerablePyramid steerable_pyramid(const Plane& image, int levels, int orientations,
+                                   const std::vector<int>& wanted) {
   const double pi = std::numbers::pi;
   Grid g{image.width, image.height, {}, {}};
   const int cw = g.w / 2, ch = g.h / 2;
@@ -93,15 +95,18 @@ SteerablePyramid steerable_pyramid(const Plane& image, int levels, int orientati
   SteerablePyramid pyr;
   for (int level = 0; level < levels; ++level) {
     x0 -= 1;
-    std::vector<Plane> bands;
+    std::vector<Plane> bands(static_cast<std::size_t>(orientations));
     for (int b = 0; b < orientations; ++b) {
+      if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), b) == wanted.end()) continue;
       Spectrum band(lo.size());
       for (std::size_t i = 0; i < lo.size(); ++i) {
         const double hi = transition(g.log_rad[i], x0, false);
-        const double a = norm * std::pow(std::cos(g.angle[i] - pi * b / orientations), order);
+        const double c = std::cos(g.angle[i] - pi * b / orientations);
+        double a = norm;
+        for (int k = 0; k < order; ++k) a *= c;
         band[i] = phase * lo[i] * (a * hi);
       }
-      bands.push_back(real_idft(band, g.w, g.h));
+      bands[static_cast<std::size_t>(b)] = real_idft(band, g.w, g.h);
     }
     pyr.bands.push_back(std::move(bands));
     if (level + 1 == levels) break;

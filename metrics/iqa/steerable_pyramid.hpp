@@ -13,6 +13,8 @@ struct SteerablePyramid {
   std::vector<std::vector<Plane>> bands;  // bands[level][orientation], level 0 the finest
 };
 
-SteerablePyramid steerable_pyramid(const Plane& image, int levels, int orientations);
+// `wanted`: the orientations to compute (all when empty); the others stay empty planes.
+SteerablePyramid steerable_pyramid(const Plane& image, int levels, int orientations,
+                                   const std::vector<int>& wanted = {});
 
 }  // namespace percept::metrics::detail

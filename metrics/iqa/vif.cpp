@@ -18,7 +18,7 @@ constexpr double tol = 1e-15;
 // vifvec.m and ifcvec.m evaluate subbands [4 7 10 … 25] of ind2wtree, which lists the pyramid
 // coarse to fine with the orientations of each level reversed: orientations 1 and 4 of 6
 // (1-based), i.e. 0 and π/2, at each of the 4 levels.
-constexpr int kOrientations[] = {0, 3};
+const std::vector<int> kOrientations = {0, 3};
 constexpr int kLevels = 4;
 
 // Reflection without repeating the edge sample (matlabPyrTools 'reflect1').
@@ -49,19 +49,38 @@ BlockField estimate(const detail::Plane& ref, const detail::Plane& dist, int win
   f.vv.resize(blocks);
   f.ss.resize(blocks);
   // Distortion channel: gain g and noise variance vv over a winsize² window at each block
-  // centre (step M), reflected at the borders of the cropped band.
-  for (int by = 0; by < f.bh; ++by)
+  // centre (step M), reflected at the borders of the cropped band. The window sums are
+  // separable: first along rows at the centre columns, then down the columns at the centre rows.
+  std::vector<int> cols(static_cast<std::size_t>(f.bw) * winsize);
+  for (int bx = 0; bx < f.bw; ++bx)
+    for (int t = 0; t < winsize; ++t)
+      cols[static_cast<std::size_t>(bx) * winsize + t] = reflect1(bx * M + M / 2 + t - half, w);
+  std::vector<double> rows(static_cast<std::size_t>(h) * f.bw * 5);  // [row][bx][quantity]
+  for (int y = 0; y < h; ++y) {
+    const double* a = ref.row(y);
+    const double* b = dist.row(y);
+    double* out = rows.data() + static_cast<std::size_t>(y) * f.bw * 5;
     for (int bx = 0; bx < f.bw; ++bx) {
-      const int cy = by * M + M / 2, cx = bx * M + M / 2;
       double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-      for (int dy = -half; dy <= half; ++dy) {
-        const int yy = reflect1(cy + dy, h);
-        for (int dx = -half; dx <= half; ++dx) {
-          const int xx = reflect1(cx + dx, w);
-          const double a = ref.row(yy)[xx], b = dist.row(yy)[xx];
-          sx += a, sy += b, sxx += a * a, syy += b * b, sxy += a * b;
-        }
+      const int* idx = cols.data() + static_cast<std::size_t>(bx) * winsize;
+      for (int t = 0; t < winsize; ++t) {
+        const double p = a[idx[t]], q = b[idx[t]];
+        sx += p, sy += q, sxx += p * p, syy += q * q, sxy += p * q;
       }
+      double* o = out + static_cast<std::size_t>(bx) * 5;
+      o[0] = sx, o[1] = sy, o[2] = sxx, o[3] = syy, o[4] = sxy;
+    }
+  }
+  for (int by = 0; by < f.bh; ++by) {
+    const int cy = by * M + M / 2;
+    for (int bx = 0; bx < f.bw; ++bx) {
+      double m5[5] = {0, 0, 0, 0, 0};
+      for (int dy = -half; dy <= half; ++dy) {
+        const double* o =
+            rows.data() + (static_cast<std::size_t>(reflect1(cy + dy, h)) * f.bw + bx) * 5;
+        for (int q = 0; q < 5; ++q) m5[q] += o[q];
+      }
+      const double sx = m5[0], sy = m5[1], sxx = m5[2], syy = m5[3], sxy = m5[4];
       const double mx = sx / n, my = sy / n;
       const double cov = sxy - n * mx * my;
       double ssx = std::max(0.0, sxx - n * mx * mx);
@@ -76,6 +95,7 @@ BlockField estimate(const detail::Plane& ref, const detail::Plane& dist, int win
       f.g[i] = g;
       f.vv[i] = vv;
     }
+  }
   // Reference model: covariance of all overlapping M×M vectors, its eigenvalues, and the
   // multiplier s² = YᵀC⁻¹Y / M² of each non-overlapping block.
   using Vec = Eigen::Matrix<double, M * M, 1>;
@@ -89,20 +109,22 @@ BlockField estimate(const detail::Plane& ref, const detail::Plane& dist, int win
       for (int j = 0; j < M; ++j)
         for (int k = 0; k < M; ++k) v[j * M + k] = ref.row(y + k)[x + j];
       mean += v;
-      second += v * v.transpose();
+      for (int r = 0; r < M * M; ++r)
+        for (int c = r; c < M * M; ++c) second(r, c) += v[r] * v[c];
       ++count;
     }
   mean /= static_cast<double>(count);
+  second = second.selfadjointView<Eigen::Upper>();
   const Mat cu = second / static_cast<double>(count) - mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Mat> eig(cu);
   for (int j = 0; j < M * M; ++j) f.lambda[j] = eig.eigenvalues()[j];
-  const auto solver = cu.ldlt();
+  const Mat cu_inv = cu.ldlt().solve(Mat::Identity());
   for (int by = 0; by < f.bh; ++by)
     for (int bx = 0; bx < f.bw; ++bx) {
       Vec v;
       for (int j = 0; j < M; ++j)
         for (int k = 0; k < M; ++k) v[j * M + k] = ref.row(by * M + k)[bx * M + j];
-      f.ss[static_cast<std::size_t>(by) * f.bw + bx] = v.dot(solver.solve(v)) / (M * M);
+      f.ss[static_cast<std::size_t>(by) * f.bw + bx] = v.dot(cu_inv * v) / (M * M);
     }
   return f;
 }
@@ -125,8 +147,8 @@ double sum_inner(const BlockField& f, int winsize, Term term) {
 double vif(const LumaImage& ref, const LumaImage& dist) {
   detail::check_pair(ref, dist, 65, "VIF");
   constexpr double sigma_nsq = 0.4;
-  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6);
-  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6);
+  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6, kOrientations);
+  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6, kOrientations);
   double num = 0, den = 0;
   for (int level = 0; level < kLevels; ++level) {
     // 2^lev + 1 with lev = 1 at the coarsest level: 17 at the finest … 3 at the coarsest.
@@ -146,8 +168,8 @@ double vif(const LumaImage& ref, const LumaImage& dist) {
 
 double ifc(const LumaImage& ref, const LumaImage& dist) {
   detail::check_pair(ref, dist, 65, "IFC");
-  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6);
-  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6);
+  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6, kOrientations);
+  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6, kOrientations);
   double total = 0;
   for (int level = 0; level < kLevels; ++level) {
     const int winsize = (1 << (kLevels - level)) + 1;
