@@ -1,0 +1,166 @@
+#include "methods/advection_sequence.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace percept::render {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// Pattern coordinates (pixels) of one layer of the whole image, with validity.
+struct Coordinates {
+  std::vector<double> x, y;
+  std::vector<unsigned char> valid;
+  void reset(int w, int h) {
+    const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    x.resize(n);
+    y.resize(n);
+    valid.assign(n, 1);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const auto k = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                       static_cast<std::size_t>(i);
+        x[k] = i + 0.5;
+        y[k] = j + 0.5;
+      }
+  }
+};
+
+// One advection step: next(p) = previous(p + m(p)) where the motion's mask says the point was
+// visible there; otherwise the pixel restarts (valid = 0). Coordinates are interpolated
+// bilinearly among the valid neighbours that show the same object.
+void advect(const Coordinates& from, const GBufferImages& here, const std::vector<float>& motion,
+            const std::vector<std::uint32_t>& there_ids, Coordinates& to) {
+  const int w = here.width, h = here.height;
+  to.reset(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const auto k = here.index(i, j);
+      if (here.object_id[k] == 0 || motion[3 * k + 2] < 0.5f) {
+        to.valid[k] = 0;
+        continue;
+      }
+      const double qx = i + 0.5 + motion[3 * k], qy = j + 0.5 + motion[3 * k + 1];
+      const double fx = qx - 0.5, fy = qy - 0.5;
+      const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
+      const double ax = fx - x0, ay = fy - y0;
+      double sx = 0, sy = 0, sw = 0;
+      bool any_valid = true;
+      for (int n = 0; n < 4; ++n) {
+        const int xx = x0 + (n & 1), yy = y0 + (n >> 1);
+        const double weight = ((n & 1) ? ax : 1 - ax) * ((n >> 1) ? ay : 1 - ay);
+        if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+        const auto m = here.index(xx, yy);
+        if (there_ids[m] != here.object_id[k]) continue;
+        if (weight > 0 && !from.valid[m]) any_valid = false;
+        sx += weight * from.x[m];
+        sy += weight * from.y[m];
+        sw += weight;
+      }
+      if (!(sw > 1e-9)) {
+        to.valid[k] = 0;
+        continue;
+      }
+      to.x[k] = sx / sw;
+      to.y[k] = sy / sw;
+      to.valid[k] = any_valid ? 1 : 0;
+    }
+}
+
+}  // namespace
+
+float PatternTile::sample(double x, double y, int layer) const {
+  const double fx = x - 0.5, fy = y - 0.5;
+  const double flx = std::floor(fx), fly = std::floor(fy);
+  const double ax = fx - flx, ay = fy - fly;
+  auto wrap = [&](double v) {
+    const long long n = static_cast<long long>(v) % size;
+    return static_cast<std::size_t>(n < 0 ? n + size : n);
+  };
+  const std::size_t x0 = wrap(flx), x1 = wrap(flx + 1), y0 = wrap(fly), y1 = wrap(fly + 1);
+  const auto s = static_cast<std::size_t>(size);
+  const auto l = static_cast<std::size_t>(layer);
+  auto at = [&](std::size_t xx, std::size_t yy) { return rgba[4 * (yy * s + xx) + l]; };
+  return static_cast<float>((1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x1, y0)) +
+                            ay * ((1 - ax) * at(x0, y1) + ax * at(x1, y1)));
+}
+
+double pattern_autocorrelation(const patterns::GaborParams& g, bool isotropic, double dx,
+                               double dy) {
+  const double r2 = dx * dx + dy * dy;
+  const double envelope = std::exp(-pi * g.bandwidth * g.bandwidth * r2 / 2);
+  if (isotropic) return envelope * std::cyl_bessel_j(0.0, 2 * pi * g.frequency * std::sqrt(r2));
+  return envelope *
+         std::cos(2 * pi * g.frequency * (dx * std::cos(g.orientation) + dy * std::sin(g.orientation)));
+}
+
+std::vector<std::vector<float>> advect_sequence(int frames, int w, int h, const PatternTile& tile,
+                                                const std::vector<patterns::GaborParams>& layers,
+                                                bool isotropic, const AdvectionSettings& settings,
+                                                const MotionSource& motion) {
+  const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  const auto L = layers.size();
+  std::vector<std::vector<float>> out(static_cast<std::size_t>(frames));
+  Coordinates identity;
+  identity.reset(w, h);
+  auto sample = [&](const Coordinates& c, std::size_t k, std::size_t l) {
+    return tile.sample(c.x[k], c.y[k], static_cast<int>(l));
+  };
+  if (frames == 1) {
+    out[0].resize(n * L);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t l = 0; l < L; ++l) out[0][k * L + l] = sample(identity, k, l);
+    return out;
+  }
+  const int period = std::max(1, settings.period);
+  for (int s0 = 0; s0 < frames - 1; s0 += period) {
+    const int s1 = std::min(s0 + period, frames - 1);
+    // Forward sweep: the coordinates of every frame of the cycle.
+    std::vector<Coordinates> forward(static_cast<std::size_t>(s1 - s0 + 1));
+    forward[0] = identity;
+    GBufferImages previous = motion(s0);
+    for (int t = s0 + 1; t <= s1; ++t) {
+      GBufferImages current = motion(t);
+      advect(forward[static_cast<std::size_t>(t - s0 - 1)], current, current.motion_prev,
+             previous.object_id, forward[static_cast<std::size_t>(t - s0)]);
+      previous = std::move(current);
+    }
+    // Backward sweep, blending as it goes.
+    Coordinates backward = identity, next_backward;
+    GBufferImages later = std::move(previous);  // frame s1
+    const int last = s1 == frames - 1 ? s1 : s1 - 1;  // s1 starts the next cycle
+    for (int t = s1; t >= s0; --t) {
+      GBufferImages current = t == s1 ? later : motion(t);
+      if (t < s1) {
+        advect(backward, current, current.motion_next, later.object_id, next_backward);
+        std::swap(backward, next_backward);
+      }
+      if (t <= last) {
+        const auto& f = forward[static_cast<std::size_t>(t - s0)];
+        const double a = static_cast<double>(t - s0) / (s1 - s0);
+        auto& frame = out[static_cast<std::size_t>(t)];
+        frame.resize(n * L);
+        for (std::size_t k = 0; k < n; ++k) {
+          double wf = (1 - a) * f.valid[k], wb = a * backward.valid[k];
+          if (wf + wb <= 0) wf = 1;  // neither layer valid: the restarted forward layer
+          for (std::size_t l = 0; l < L; ++l) {
+            const double rho = wf > 0 && wb > 0
+                                   ? pattern_autocorrelation(layers[l], isotropic,
+                                                             f.x[k] - backward.x[k],
+                                                             f.y[k] - backward.y[k])
+                                   : 0.0;
+            const double norm = std::sqrt(std::max(1e-12, wf * wf + wb * wb + 2 * wf * wb * rho));
+            const double value = (wf > 0 ? wf * sample(f, k, l) : 0.0) +
+                                 (wb > 0 ? wb * sample(backward, k, l) : 0.0);
+            frame[k * L + l] = static_cast<float>(value / norm);
+          }
+        }
+      }
+      later = std::move(current);
+    }
+  }
+  return out;
+}
+
+}  // namespace percept::render

@@ -1,0 +1,45 @@
+#pragma once
+// Bidirectional texture advection (after Bousseau et al. 2007) over a whole sequence, on the
+// CPU. Every `period` frames both layers are regenerated (pattern coordinates = the pixel):
+// within a cycle [s0, s1] the forward layer is advected from s0 along motion_prev, the backward
+// layer from s1 back along motion_next. They are blended with weights (1 − a, a), a the
+// position in the cycle, a layer's weight dropping to 0 where it is invalid (disoccluded since
+// s0 for the forward layer: the backward layer covers it). The blend preserves variance: it is
+// divided by the standard deviation of the weighted sum of the two (correlated) samples of the
+// stationary pattern, sqrt(w_f² + w_b² + 2 w_f w_b ρ(c_f − c_b)) with ρ the pattern's
+// autocorrelation; so zero motion (c_f = c_b) gives back the pattern exactly.
+#include <functional>
+#include <vector>
+
+#include "percept/render/gbuffer.hpp"
+#include "percept/render/patterns/gabor_noise.hpp"
+
+namespace percept::render {
+
+// The periodic pattern tile (interleaved RGBA, unit variance), sampled bilinearly with wrap.
+struct PatternTile {
+  int size = 0;
+  std::vector<float> rgba;
+  float sample(double x, double y, int layer) const;  // x, y in tile pixels
+};
+
+// The pattern's normalised autocorrelation at displacement (dx, dy) pixels: Gabor noise's is
+// its kernel's autocorrelation, exp(−π a² |d|² / 2) cos(2π F0 d·ω) (J0 for isotropic noise).
+double pattern_autocorrelation(const patterns::GaborParams& gabor, bool isotropic, double dx,
+                               double dy);
+
+struct AdvectionSettings {
+  int period = 25;  // frames between regenerations
+};
+
+// Motion buffers (motion_prev, motion_next, object_id) of a frame, rows top first.
+using MotionSource = std::function<GBufferImages(int frame)>;
+
+// The advected pattern of every frame: frames × (layers per pixel), rows top first.
+std::vector<std::vector<float>> advect_sequence(int frames, int width, int height,
+                                                const PatternTile& tile,
+                                                const std::vector<patterns::GaborParams>& layers,
+                                                bool isotropic, const AdvectionSettings& settings,
+                                                const MotionSource& motion);
+
+}  // namespace percept::render

@@ -1,0 +1,66 @@
+#pragma once
+// NPR Gabor noise (thesis ch. 7) on the CPU: kernels defined in screen space (F0, a, ω0 in
+// pixels) placed at points on the surface. Each front-facing triangle draws its points from its
+// own random stream seeded by (seed, object, triangle), so the first k points never change when
+// the count changes (prefix property). N = λ A (A the triangle's screen area, λ the kernel
+// density per pixel²); the LOD uses 2M points, M = 2^⌊log₂ N⌋ (eq. 7.9), the second M weighted by
+// α(N) = sqrt(N/M − 1); for N < 1 one point of weight sqrt(N). Both keep Σ weight² = N, hence the
+// noise's variance and power spectrum.
+#include <cstdint>
+#include <vector>
+
+#include "percept/render/gbuffer.hpp"
+#include "percept/render/patterns/gabor_noise.hpp"
+#include "percept/render/scene.hpp"
+
+namespace percept::render {
+
+struct LodWeights {
+  std::uint64_t count = 0;  // points to draw
+  std::uint64_t full = 0;   // the first `full` have weight 1, the others `alpha`
+  double alpha = 0;
+};
+LodWeights lod_weights(double n);
+
+struct NprGaborSettings {
+  patterns::GaborParams gabor;  // pixels; truncation sets the splat radius and λ
+  bool depth_test = false;      // pixel depth within depth_tolerance (relative) of the kernel's
+  double depth_tolerance = 0.05;
+  bool object_test = true;     // pixel on the kernel's object
+  bool triangle_test = false;  // pixel on the kernel's triangle
+  bool reference = false;      // no truncation: every kernel at every pixel (ground truth)
+  std::uint64_t max_points_per_triangle = 1u << 20;  // guards sliver/huge triangles
+  // λ: kernels per pixel² (impulses_per_kernel over the truncated kernel's area).
+  double density() const;
+  // Variance of the (untruncated) noise with unit-amplitude kernels: λ/3 · ∫g².
+  double variance() const;
+};
+
+struct SurfacePoint {
+  double x, y, depth;  // image pixels (y down), view depth
+  std::uint32_t object, triangle;
+  double weight;  // w_k (uniform in [−1, 1]) times the LOD weight
+  double cos_omega, sin_omega;
+};
+
+// The first `count` points of a triangle's stream: barycentric (b1, b2), kernel weight w_k and
+// orientation. The k-th point depends only on (seed, object, triangle, k): the prefix property.
+struct TrianglePoint {
+  double b1, b2, weight, omega;
+};
+std::vector<TrianglePoint> triangle_points(std::uint64_t seed, std::uint64_t object,
+                                           std::uint32_t triangle, std::uint64_t count,
+                                           const patterns::GaborParams& gabor);
+
+// The points of every front-facing triangle in front of the camera at time t.
+std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
+                                           const NprGaborSettings& settings, std::uint64_t seed);
+
+// Splats the visible points (their own pixel shows their object at their depth) with the
+// switchable per-pixel tests; unit variance; rows top first. `gbuffer` needs object_id,
+// triangle_id and depth.
+std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
+                                     const GBufferImages& gbuffer,
+                                     const NprGaborSettings& settings);
+
+}  // namespace percept::render

@@ -1,0 +1,78 @@
+#version 450 core
+// Dynamic solid textures (thesis ch. 6, appendix A): the solid pattern sampled at four octaves
+// in object space, (u, v, w)_i = 2^(i−1) x / 2^⌊log₂ z⌋, weighted by α_i(s),
+// s = log₂ z − ⌊log₂ z⌋; optionally the variance-preserving blend of Yu et al. (eq. 6.1).
+// Raster mode reads a periodic size³ texture; procedural mode evaluates a sparse-convolution
+// solid Gabor noise per fragment (cells of one kernel radius, impulses hashed from the cell).
+uniform sampler3D u_solid;
+uniform int u_procedural;
+uniform int u_variance_preserving;
+uniform float u_object_scale;   // tiles per object unit
+uniform float u_frequency;      // procedural: F0 in cycles per tile
+uniform float u_bandwidth;      // procedural: a in 1/tile
+uniform float u_radius;         // procedural: kernel radius in tiles (= cell size)
+uniform float u_impulses;       // procedural: mean impulses per cell
+uniform float u_norm;           // procedural: 1 / standard deviation
+uniform vec3 u_direction[4];    // per layer; isotropic when u_isotropic
+uniform int u_isotropic;
+uniform uint u_seed;
+uniform int u_layers;
+
+uint hash(uint x) {
+  x ^= x >> 16; x *= 0x7feb352du; x ^= x >> 15; x *= 0x846ca68bu; x ^= x >> 16;
+  return x;
+}
+float next(inout uint state) {
+  state = hash(state + 0x9e3779b9u);
+  return float(state >> 8) * (1.0 / 16777216.0);
+}
+float gabor3(vec3 x, int layer) {
+  vec3 cell = floor(x / u_radius);
+  float sum = 0.0;
+  const float pi = 3.14159265358979;
+  for (int k = -1; k <= 1; ++k)
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -1; i <= 1; ++i) {
+        ivec3 c = ivec3(cell) + ivec3(i, j, k);
+        uint state = hash(uint(c.x) * 73856093u ^ uint(c.y) * 19349663u ^ uint(c.z) * 83492791u ^
+                          (u_seed + uint(layer) * 2654435761u));
+        int count = int(u_impulses + next(state));
+        for (int m = 0; m < count; ++m) {
+          vec3 p = (vec3(c) + vec3(next(state), next(state), next(state))) * u_radius;
+          float w = 2.0 * next(state) - 1.0;
+          vec3 d = u_direction[layer];
+          if (u_isotropic != 0) {
+            float z = 2.0 * next(state) - 1.0, phi = 2.0 * pi * next(state);
+            d = vec3(sqrt(1.0 - z * z) * vec2(cos(phi), sin(phi)), z);
+          }
+          vec3 r = x - p;
+          float r2 = dot(r, r);
+          if (r2 < u_radius * u_radius)
+            sum += w * exp(-pi * u_bandwidth * u_bandwidth * r2) * cos(2.0 * pi * u_frequency * dot(d, r));
+        }
+      }
+  return sum * u_norm;
+}
+vec4 sample_solid(vec3 x) {
+  if (u_procedural == 0) return texture(u_solid, x);
+  vec4 v = vec4(0.0);
+  for (int l = 0; l < u_layers; ++l) v[l] = gabor3(x, l);
+  return v;
+}
+
+void main() {
+  o_surface = surface();
+  // ⌊log₂ z⌋ and s from the binary exponent: exact far from z = 1.
+  int e;
+  float m = frexp(max(v_view_depth, 1e-30), e);
+  float s = log2(m) + 1.0;
+  int k = e - 1;
+  if (s >= 1.0) { s -= 1.0; k += 1; }
+  float a1 = s / 2.0, a2 = 0.5 - s / 6.0, a3 = 1.0 / 3.0 - s / 6.0, a4 = 1.0 / 6.0 - s / 6.0;
+  // 2^(i−1) x / 2^k with the power of two applied exactly (ldexp).
+  vec3 x = v_object_position * u_object_scale;
+  vec4 n = a1 * sample_solid(ldexp(x, ivec3(-k))) + a2 * sample_solid(ldexp(x, ivec3(1 - k))) +
+           a3 * sample_solid(ldexp(x, ivec3(2 - k))) + a4 * sample_solid(ldexp(x, ivec3(3 - k)));
+  if (u_variance_preserving != 0) n /= sqrt(a1 * a1 + a2 * a2 + a3 * a3 + a4 * a4);
+  o_pattern = n;
+}
