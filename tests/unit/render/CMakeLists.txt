@@ -7,3 +7,8 @@ target_include_directories(render_patterns_test PRIVATE ${PROJECT_SOURCE_DIR}/re
 percept_add_test(render_fractalize_cli_test LABELS integration
   SOURCES fractalize_cli_test.cpp
   LIBS percept_render OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+percept_add_test(render_methods_test LABELS unit
+  SOURCES methods_blend_test.cpp methods_similarity_test.cpp methods_advection_test.cpp
+  LIBS percept_render)
+target_include_directories(render_methods_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer
+  ${PROJECT_SOURCE_DIR}/renderer/include)

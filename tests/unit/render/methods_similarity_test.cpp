@@ -20,7 +20,7 @@ std::vector<Eigen::Vector2d> random_points(std::mt19937& rng, int n, double spre
 TEST(SimilarityFit, RecoversASyntheticSimilarityTo1e6) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> w(0.1, 5.0);
-  for (const Similarity truth : {Similarity{1.0, 0.0, {3.5, -2.25}}, Similarity{1.37, 0.41, {-40, 12}},
+  for (const Similarity& truth : {Similarity{1.0, 0.0, {3.5, -2.25}}, Similarity{1.37, 0.41, {-40, 12}},
                                  Similarity{0.25, -2.9, {100, 300}}, Similarity{16.0, 3.1, {0, 0}}}) {
     const auto from = random_points(rng, 200, 150);
     std::vector<Eigen::Vector2d> to;

@@ -1,0 +1,157 @@
+// The property each method must keep (issue #6), on the shipped pitcher motions at 128×96:
+// SD identical inside the mask across frames; TM and DST move with the surface (warping frame
+// t+1 into t matches the pattern before thresholding); DST's zoom-cycle continuity and its
+// quasi-constant screen frequency under a 16× dolly against TM's; D2D's constant screen size.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "methods_gl_support.hpp"
+
+namespace percept::render::methods_test {
+namespace {
+
+// Test pattern: 8-pixel period, so that 128×96 frames hold enough cycles.
+const nlohmann::json kPattern = {{"frequency", 0.125}, {"bandwidth", 0.06}, {"tile", 64}};
+
+Scene shipped(const std::string& name, const std::string& method, nlohmann::json params = {}) {
+  Scene scene = load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/" + name + ".json");
+  scene.width = 128;
+  scene.height = 96;
+  scene.output.png_bits = 16;
+  if (params.is_null()) params = nlohmann::json::object();
+  params["style"] = "raw";
+  if (!params.contains("pattern")) params["pattern"] = kPattern;
+  scene.methods = {{method, params, "/methods/0"}};
+  return scene;
+}
+
+const BufferSet kExtra = {Buffer::object_id, Buffer::motion_next};
+
+TEST(ShowerDoor, IdenticalInsideTheMaskInEveryFrame) {
+  gl_context();
+  Scene scene = shipped("pitcher_rotation", "shower_door");
+  FrameRenderer renderer(scene, kExtra);
+  const Frame a = render_frame(renderer, scene.frame_time(0));
+  std::size_t compared = 0;
+  for (int f : {7, 31}) {
+    const Frame b = render_frame(renderer, scene.frame_time(f));
+    for (std::size_t i = 0; i < a.pattern.size(); ++i) {
+      if (a.gbuffer.object_id[i] == 0 || b.gbuffer.object_id[i] == 0) continue;
+      ASSERT_NEAR(a.pattern[i], b.pattern[i], 1e-4) << "pixel " << i << " frame " << f;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 2000u);
+}
+
+struct Motion {
+  const char* scene;
+  int frame;
+};
+const Motion kMotions[] = {{"pitcher_translation", 12}, {"pitcher_rotation", 12}, {"pitcher_zoom", 20}};
+
+double mean_warp_rms(const std::string& method, const Motion& m, nlohmann::json params = {}) {
+  Scene scene = shipped(m.scene, method, params);
+  FrameRenderer renderer(scene, kExtra);
+  const Frame a = render_frame(renderer, scene.frame_time(m.frame));
+  const Frame b = render_frame(renderer, scene.frame_time(m.frame + 1));
+  return warp_rms(a, b);
+}
+
+TEST(TextureMappingAndSolidTexture, PatternMovesWithTheSurface) {
+  gl_context();
+  for (const auto& m : kMotions) {
+    const double sd = mean_warp_rms("shower_door", m);
+    const double tm = mean_warp_rms("texture_mapping", m, {{"uv_scale", 1.0}});
+    const double dst = mean_warp_rms("solid_texture", m, {{"resolution", 64}, {"object_scale", 1.0}});
+    std::printf("%s: warp RMS (σ units) SD %.3f TM %.3f DST %.3f\n", m.scene, sd, tm, dst);
+    // Bilinear resampling of an 8-pixel-period pattern costs a few % of σ; 0.1σ leaves room
+    // for mip-level changes at grazing angles. SD, which stays in place, is off by at least
+    // twice as much (the zoom's per-frame motion is small, so its SD error is too).
+    EXPECT_LT(tm, 0.1) << m.scene;
+    EXPECT_LT(dst, 0.1) << m.scene;
+    EXPECT_GT(sd, 2 * std::max(tm, dst)) << m.scene;
+  }
+}
+
+// A plane facing the camera, the camera dollying along z from `near` to `far` over 2 s.
+Scene dolly(const std::string& method, nlohmann::json params, double near, double far,
+            int width = 128, int height = 96) {
+  char json[2048];
+  std::snprintf(json, sizeof json, R"({"name": "dolly", "resolution": [%d, %d], "fps": 25,
+    "duration": 2, "lighting": {"enabled": false},
+    "camera": {"fov": 35, "near": 0.01, "far": 1000, "interpolation": "linear", "keys": [
+      {"time": 0, "eye": [0, 0, %.17g], "target": [0, 0, 0]},
+      {"time": 2, "eye": [0, 0, %.17g], "target": [0, 0, 0]}]},
+    "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [60, 60]}, "rotate": [90, 0, 0]}],
+    "output": {"png_bits": 16}})",
+                width, height, near, far);
+  Scene scene = scene_from(json);
+  params["style"] = "raw";
+  if (!params.contains("pattern")) params["pattern"] = kPattern;
+  scene.methods = {{method, params, "/methods/0"}};
+  return scene;
+}
+
+// Spectral centroids of a 128² crop of 256×192 frames along the 1 → 16 dolly.
+std::vector<double> centroids(const std::string& method, nlohmann::json params, int frames) {
+  gl_context();
+  Scene scene = dolly(method, params, 1.0, 16.0, 256, 192);
+  FrameRenderer renderer(scene, kExtra);
+  std::vector<double> c;
+  for (int f = 0; f < frames; ++f) {
+    const int frame = f * 50 / (frames - 1);
+    const Frame fr = render_frame(renderer, scene.frame_time(frame));
+    c.push_back(spectrum(fr.pattern, 256, 192, 128).centroid);
+  }
+  return c;
+}
+
+double ratio(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end()) / *std::min_element(v.begin(), v.end());
+}
+
+TEST(SolidTexture, ScreenFrequencyQuasiConstantUnderA16xDollyUnlikeTextureMapping) {
+  // The plane spans 304 px per unit at distance 1 (fov 35°, 192 rows). TM: 48 tiles of 8
+  // cycles over its 60 units → period 47 px at distance 1, 3 px at 16. DST: 0.5 tiles per unit,
+  // octaves of 4..32 cycles per unit at distance 1 (periods 76..9.5 px).
+  const auto tm = centroids("texture_mapping", {{"uv_scale", 48.0}}, 9);
+  const auto dst = centroids("solid_texture", {{"resolution", 64}, {"object_scale", 0.5}}, 9);
+  for (std::size_t i = 0; i < tm.size(); ++i) std::printf("centroid TM %.4f DST %.4f\n", tm[i], dst[i]);
+  std::printf("centroid ratio over a 16x dolly: TM %.2f DST %.2f\n", ratio(tm), ratio(dst));
+  EXPECT_LT(ratio(dst), 2.0);
+  // 16× in theory; mipmapping blurs the far end (3-pixel period) and the crop's lowest
+  // frequencies floor the near end.
+  EXPECT_GT(ratio(tm), 10.0);
+}
+
+TEST(Dynamic2D, ScreenSizeConstantUnderZoom) {
+  const auto d2d = centroids("dynamic_2d", {}, 9);
+  std::printf("centroid ratio over a 16x dolly: D2D %.2f\n", ratio(d2d));
+  EXPECT_LT(ratio(d2d), 2.0);
+}
+
+TEST(SolidTexture, NoJumpAtAZoomCycleBoundary) {
+  gl_context();
+  // Distance 1.6 → 2.6 in 50 frames: z = 2 (a cycle boundary) between frames 19 and 20.
+  Scene scene = dolly("solid_texture", {{"resolution", 64}, {"object_scale", 0.5}}, 1.6, 2.6);
+  FrameRenderer renderer(scene, kExtra);
+  std::vector<double> rms;
+  Frame previous = render_frame(renderer, scene.frame_time(14));
+  for (int f = 15; f <= 25; ++f) {
+    Frame current = render_frame(renderer, scene.frame_time(f));
+    rms.push_back(warp_rms(previous, current));
+    previous = std::move(current);
+  }
+  const double boundary = rms[static_cast<std::size_t>(20 - 15)];  // frames 19 → 20
+  std::vector<double> inside = rms;
+  inside.erase(inside.begin() + (20 - 15));
+  std::sort(inside.begin(), inside.end());
+  const double typical = inside[inside.size() / 2];
+  std::printf("DST warp RMS across the boundary %.4f, median inside %.4f\n", boundary, typical);
+  EXPECT_LE(boundary, 2.0 * typical);
+}
+
+}  // namespace
+}  // namespace percept::render::methods_test

@@ -1,0 +1,122 @@
+// Bidirectional advection on synthetic motion buffers: zero motion is the identity, a rigid
+// translation is followed, and the pattern's standard deviation holds across regenerations.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "methods/advection_sequence.hpp"
+#include "methods/pattern_spec.hpp"
+
+namespace percept::render {
+namespace {
+
+constexpr int W = 96, H = 72;
+
+struct Fixture {
+  PatternSpec spec;
+  PatternTile tile;
+  std::vector<patterns::GaborParams> layers;
+  Fixture() {
+    spec.tile = 64;
+    spec.gabor.frequency = 0.125;
+    spec.gabor.bandwidth = 0.06;
+    tile = {spec.tile, pattern_tile(spec, 1, false, 5)};
+    layers = {spec.layer(0, false)};
+  }
+};
+
+// A full-screen object translating by (vx, vy) pixels per frame.
+MotionSource translation(double vx, double vy) {
+  return [=](int) {
+    GBufferImages g;
+    g.width = W;
+    g.height = H;
+    const auto n = static_cast<std::size_t>(W * H);
+    g.object_id.assign(n, 1);
+    g.motion_prev.resize(3 * n);
+    g.motion_next.resize(3 * n);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const auto i = g.index(x, y);
+        const double px = x + 0.5 - vx, py = y + 0.5 - vy, nx = x + 0.5 + vx, ny = y + 0.5 + vy;
+        g.motion_prev[3 * i] = static_cast<float>(-vx);
+        g.motion_prev[3 * i + 1] = static_cast<float>(-vy);
+        g.motion_prev[3 * i + 2] = px >= 0 && py >= 0 && px < W && py < H ? 1.0f : 0.0f;
+        g.motion_next[3 * i] = static_cast<float>(vx);
+        g.motion_next[3 * i + 1] = static_cast<float>(vy);
+        g.motion_next[3 * i + 2] = nx >= 0 && ny >= 0 && nx < W && ny < H ? 1.0f : 0.0f;
+      }
+    return g;
+  };
+}
+
+double std_dev(const std::vector<float>& v) {
+  double m = 0, s = 0;
+  for (float x : v) m += x;
+  m /= static_cast<double>(v.size());
+  for (float x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size()));
+}
+
+TEST(Advection, ZeroMotionIsTheIdentity) {
+  Fixture f;
+  const auto frames = advect_sequence(12, W, H, f.tile, f.layers, false, {5}, translation(0, 0));
+  for (const auto& frame : frames)
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        ASSERT_NEAR(frame[static_cast<std::size_t>(y * W + x)], f.tile.sample(x + 0.5, y + 0.5, 0),
+                    1e-5);
+}
+
+TEST(Advection, FollowsARigidTranslation) {
+  Fixture f;
+  const double vx = 3.0, vy = -1.25;
+  const auto frames = advect_sequence(21, W, H, f.tile, f.layers, false, {20}, translation(vx, vy));
+  // Frame t+1 at p equals frame t at p − v, inside a margin away from the entering edge. Each
+  // layer is moved exactly (the coordinates are affine, so their bilinear interpolation is
+  // exact); the blend weights change by 1/period between frames, which changes the mix by about
+  // 0.05 × sqrt(2)σ: the tolerance is 0.1σ (RMS).
+  double sum = 0, shower_door = 0;
+  std::size_t count = 0;
+  for (std::size_t t = 0; t + 1 < frames.size(); ++t)
+    for (int y = 16; y < H - 16; ++y)
+      for (int x = 16; x < W - 16; ++x) {
+        const double here = frames[t + 1][static_cast<std::size_t>(y * W + x)];
+        // Bilinear sample of frame t at p − v.
+        const double fx = x - vx, fy = y - vy;
+        const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
+        const double ax = fx - x0, ay = fy - y0;
+        auto at = [&](int xx, int yy) { return frames[t][static_cast<std::size_t>(yy * W + xx)]; };
+        const double there = (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) +
+                              ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+        sum += (here - there) * (here - there);
+        shower_door += (at(x, y) - there) * (at(x, y) - there);
+        ++count;
+      }
+  const double rms = std::sqrt(sum / static_cast<double>(count));
+  EXPECT_LT(rms, 0.1);
+  // Sanity: a pattern that stays in place is far off (anisotropic stripes: about 0.9σ here).
+  EXPECT_GT(std::sqrt(shower_door / static_cast<double>(count)), 0.7);
+}
+
+TEST(Advection, StandardDeviationHoldsAcrossRegenerations) {
+  Fixture f;
+  const auto frames = advect_sequence(31, W, H, f.tile, f.layers, false, {10}, translation(0.8, 0.3));
+  std::vector<double> sd;
+  double mean = 0;
+  for (const auto& frame : frames) {
+    sd.push_back(std_dev(frame));
+    mean += sd.back() / static_cast<double>(frames.size());
+  }
+  for (std::size_t t = 0; t < sd.size(); ++t) EXPECT_NEAR(sd[t], mean, 0.1 * mean) << "frame " << t;
+}
+
+TEST(Advection, AutocorrelationIsOneAtZeroAndDecays) {
+  Fixture f;
+  EXPECT_DOUBLE_EQ(pattern_autocorrelation(f.layers[0], false, 0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(pattern_autocorrelation(f.layers[0], true, 0, 0), 1.0);
+  EXPECT_LT(std::abs(pattern_autocorrelation(f.layers[0], false, 40, 0)), 1e-3);
+}
+
+}  // namespace
+}  // namespace percept::render
