@@ -24,7 +24,8 @@ Context& context() {
 
 void method_frame(benchmark::State& state, const std::string& method, int width, int height) {
   context();
-  Scene scene = load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
+  Scene scene =
+      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
   scene.width = width;
   scene.height = height;
   scene.duration = method == "advection" ? 0.4 : scene.duration;  // keep the offline pass short
@@ -54,11 +55,12 @@ void method_frame(benchmark::State& state, const std::string& method, int width,
 }
 
 void register_all() {
-  for (const char* m : {"shower_door", "texture_mapping", "dynamic_2d", "advection", "solid_texture",
-                        "npr_gabor"})
+  for (const char* m :
+       {"shower_door", "texture_mapping", "dynamic_2d", "advection", "solid_texture", "npr_gabor"})
     for (auto [w, h] : {std::pair{640, 480}, std::pair{1280, 720}})
-      benchmark::RegisterBenchmark((std::string(m) + "/" + std::to_string(w) + "x" + std::to_string(h)).c_str(),
-                                   [m, w, h](benchmark::State& s) { method_frame(s, m, w, h); })
+      benchmark::RegisterBenchmark(
+          (std::string(m) + "/" + std::to_string(w) + "x" + std::to_string(h)).c_str(),
+          [m, w, h](benchmark::State& s) { method_frame(s, m, w, h); })
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond)
           ->Iterations(5);

@@ -14,7 +14,8 @@ using namespace percept::render;
 
 int main() {
   auto context = create_context({default_backend()});
-  Scene scene = load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
+  Scene scene =
+      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
   scene.width = 256;
   scene.height = 192;
   const BufferSet ids = {Buffer::object_id, Buffer::triangle_id, Buffer::depth};
@@ -43,7 +44,8 @@ int main() {
           sum += (splat[i] - reference[i]) * (splat[i] - reference[i]);
           ++n;
         }
-      std::printf("%g %g %.1f %.4f\n", kernels, truncation, ms, std::sqrt(sum / static_cast<double>(n)));
+      std::printf("%g %g %.1f %.4f\n", kernels, truncation, ms,
+                  std::sqrt(sum / static_cast<double>(n)));
     }
   }
   return 0;

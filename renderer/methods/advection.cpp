@@ -26,9 +26,11 @@ class Advection final : public PatternMethod {
  protected:
   void prepare_pattern(const Scene& scene) override {
     pass_.emplace(scene.width, scene.height);
-    PatternTile tile{pattern().tile, pattern_tile(pattern(), layers(), style().isotropic(), scene.seed)};
+    PatternTile tile{pattern().tile,
+                     pattern_tile(pattern(), layers(), style().isotropic(), scene.seed)};
     std::vector<patterns::GaborParams> layer_params;
-    for (int l = 0; l < layers(); ++l) layer_params.push_back(pattern().layer(l, style().isotropic()));
+    for (int l = 0; l < layers(); ++l)
+      layer_params.push_back(pattern().layer(l, style().isotropic()));
     const int frames = scene.still() ? 1 : scene.frame_count();
     SceneGpu gpu(scene);
     GBufferPass gbuffer;

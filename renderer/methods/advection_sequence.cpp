@@ -19,8 +19,8 @@ struct Coordinates {
     valid.assign(n, 1);
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
-        const auto k = static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
-                       static_cast<std::size_t>(i);
+        const auto k =
+            static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
         x[k] = i + 0.5;
         y[k] = j + 0.5;
       }
@@ -91,8 +91,8 @@ double pattern_autocorrelation(const patterns::GaborParams& g, bool isotropic, d
   const double r2 = dx * dx + dy * dy;
   const double envelope = std::exp(-pi * g.bandwidth * g.bandwidth * r2 / 2);
   if (isotropic) return envelope * std::cyl_bessel_j(0.0, 2 * pi * g.frequency * std::sqrt(r2));
-  return envelope *
-         std::cos(2 * pi * g.frequency * (dx * std::cos(g.orientation) + dy * std::sin(g.orientation)));
+  return envelope * std::cos(2 * pi * g.frequency *
+                             (dx * std::cos(g.orientation) + dy * std::sin(g.orientation)));
 }
 
 std::vector<std::vector<float>> advect_sequence(int frames, int w, int h, const PatternTile& tile,
@@ -128,7 +128,7 @@ std::vector<std::vector<float>> advect_sequence(int frames, int w, int h, const 
     }
     // Backward sweep, blending as it goes.
     Coordinates backward = identity, next_backward;
-    GBufferImages later = std::move(previous);  // frame s1
+    GBufferImages later = std::move(previous);        // frame s1
     const int last = s1 == frames - 1 ? s1 : s1 - 1;  // s1 starts the next cycle
     for (int t = s1; t >= s0; --t) {
       GBufferImages current = t == s1 ? later : motion(t);
@@ -145,11 +145,10 @@ std::vector<std::vector<float>> advect_sequence(int frames, int w, int h, const 
           double wf = (1 - a) * f.valid[k], wb = a * backward.valid[k];
           if (wf + wb <= 0) wf = 1;  // neither layer valid: the restarted forward layer
           for (std::size_t l = 0; l < L; ++l) {
-            const double rho = wf > 0 && wb > 0
-                                   ? pattern_autocorrelation(layers[l], isotropic,
-                                                             f.x[k] - backward.x[k],
-                                                             f.y[k] - backward.y[k])
-                                   : 0.0;
+            const double rho = wf > 0 && wb > 0 ? pattern_autocorrelation(layers[l], isotropic,
+                                                                          f.x[k] - backward.x[k],
+                                                                          f.y[k] - backward.y[k])
+                                                : 0.0;
             const double norm = std::sqrt(std::max(1e-12, wf * wf + wb * wb + 2 * wf * wb * rho));
             const double value = (wf > 0 ? wf * sample(f, k, l) : 0.0) +
                                  (wb > 0 ? wb * sample(backward, k, l) : 0.0);

@@ -71,7 +71,8 @@ class Dynamic2D final : public PatternMethod {
                      scene.objects[object].model(t);
     const Mesh& mesh = *scene.objects[object].mesh;
     const std::size_t triangles = mesh.indices.size() / 3;
-    const std::size_t step = std::max<std::size_t>(1, triangles / static_cast<std::size_t>(samples_));
+    const std::size_t step =
+        std::max<std::size_t>(1, triangles / static_cast<std::size_t>(samples_));
     points.clear();
     weights.clear();
     for (std::size_t tri = 0; tri < triangles; tri += step) {
@@ -84,8 +85,8 @@ class Dynamic2D final : public PatternMethod {
         w[v] = Eigen::Vector2d((clip.x() / clip.w() * 0.5 + 0.5) * scene.width,
                                (clip.y() / clip.w() * 0.5 + 0.5) * scene.height);
       }
-      const double area = 0.5 * ((w[1] - w[0]).x() * (w[2] - w[0]).y() -
-                                 (w[1] - w[0]).y() * (w[2] - w[0]).x());
+      const double area =
+          0.5 * ((w[1] - w[0]).x() * (w[2] - w[0]).y() - (w[1] - w[0]).y() * (w[2] - w[0]).x());
       points.push_back((w[0] + w[1] + w[2]) / 3.0);
       weights.push_back(!behind && area > 0 ? area : 0.0);  // front-facing (CCW)
     }

@@ -18,8 +18,7 @@ void GBufferPatternPass::draw(const std::vector<float>& rgba, const GBufferTarge
   const auto row = static_cast<std::size_t>(width_) * 4;
   flipped_.resize(rgba.size());
   for (int y = 0; y < height_; ++y)
-    std::copy_n(rgba.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * row),
-                row,
+    std::copy_n(rgba.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * row), row,
                 flipped_.begin() +
                     static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height_ - 1 - y) * row));
   glTextureSubImage2D(pattern_.id(), 0, 0, 0, width_, height_, GL_RGBA, GL_FLOAT, flipped_.data());

@@ -16,7 +16,8 @@ class NprGabor final : public PatternMethod {
     settings_.gabor = pattern().gabor;
     if (auto v = params.optional("visibility")) {
       settings_.depth_test = v->boolean("depth", settings_.depth_test);
-      settings_.depth_tolerance = v->number_in("depth_tolerance", 0.0, 1.0, settings_.depth_tolerance);
+      settings_.depth_tolerance =
+          v->number_in("depth_tolerance", 0.0, 1.0, settings_.depth_tolerance);
       settings_.object_test = v->boolean("object", settings_.object_test);
       settings_.triangle_test = v->boolean("triangle", settings_.triangle_test);
       v->finish();
@@ -31,12 +32,11 @@ class NprGabor final : public PatternMethod {
   }
 
  protected:
-  void prepare_pattern(const Scene& scene) override {
-    pass_.emplace(scene.width, scene.height);
-  }
+  void prepare_pattern(const Scene& scene) override { pass_.emplace(scene.width, scene.height); }
   void render_pattern(const MethodFrame& frame) override {
     const auto gb = frame.gbuffer.read({Buffer::object_id, Buffer::triangle_id, Buffer::depth});
-    std::vector<float> rgba(4 * static_cast<std::size_t>(gb.width) * static_cast<std::size_t>(gb.height), 0.0f);
+    std::vector<float> rgba(
+        4 * static_cast<std::size_t>(gb.width) * static_cast<std::size_t>(gb.height), 0.0f);
     for (int l = 0; l < layers(); ++l) {
       NprGaborSettings s = settings_;
       s.gabor = pattern().layer(l, style().isotropic());

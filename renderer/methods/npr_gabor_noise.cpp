@@ -71,8 +71,8 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
                                (clip[v].y() / clip[v].w() * 0.5 + 0.5) * scene.height);
       }
       if (behind) continue;
-      const double area = 0.5 * ((w[1] - w[0]).x() * (w[2] - w[0]).y() -
-                                 (w[1] - w[0]).y() * (w[2] - w[0]).x());
+      const double area =
+          0.5 * ((w[1] - w[0]).x() * (w[2] - w[0]).y() - (w[1] - w[0]).y() * (w[2] - w[0]).x());
       if (!(area > 0)) continue;  // back-facing or degenerate: emits nothing
       const LodWeights lod = lod_weights(lambda * area);
       const std::uint64_t count = std::min(lod.count, settings.max_points_per_triangle);

@@ -51,8 +51,8 @@ void PatternMethod::prepare(const Scene& scene) {
   pattern_texture_ = gl::make_texture(GL_RGBA32F, width_, height_);
   surface_texture_ = gl::make_texture(GL_RGBA16F, width_, height_);
   depth_texture_ = gl::make_texture(GL_DEPTH_COMPONENT32F, width_, height_);
-  framebuffer_ = gl::make_framebuffer({pattern_texture_.id(), surface_texture_.id()},
-                                      depth_texture_.id());
+  framebuffer_ =
+      gl::make_framebuffer({pattern_texture_.id(), surface_texture_.id()}, depth_texture_.id());
   style_pass_.emplace(style_);
   prepare_pattern(scene);
 }

@@ -28,7 +28,8 @@ PatternSpec read_pattern(config::Node& params) {
   g.orientation = node->number_in("orientation", -360.0, 360.0, g.orientation / kDegree) * kDegree;
   g.orientation_spread =
       node->number_in("orientation_spread", 0.0, 180.0, g.orientation_spread / kDegree) * kDegree;
-  g.impulses_per_kernel = node->number_in("impulses_per_kernel", 1.0, 1024.0, g.impulses_per_kernel);
+  g.impulses_per_kernel =
+      node->number_in("impulses_per_kernel", 1.0, 1024.0, g.impulses_per_kernel);
   g.truncation = node->number_in("truncation", 1e-4, 0.5, g.truncation);
   spec.tile = static_cast<int>(node->integer("tile", spec.tile));
   if (spec.tile < 16 || spec.tile > 4096) node->fail_at("tile", "expected 16 to 4096 pixels");
@@ -43,10 +44,10 @@ std::vector<float> pattern_tile(const PatternSpec& spec, int layers, bool isotro
   const auto n = static_cast<std::size_t>(spec.tile) * static_cast<std::size_t>(spec.tile);
   std::vector<float> rgba(4 * n, 0.0f);
   for (int l = 0; l < layers && l < 4; ++l) {
-    const patterns::GaborNoise2D noise(spec.layer(l, isotropic),
-                                       patterns::hash_combine({seed, 0x7061747465726eull,
-                                                               static_cast<std::uint64_t>(l)}),
-                                       spec.tile);
+    const patterns::GaborNoise2D noise(
+        spec.layer(l, isotropic),
+        patterns::hash_combine({seed, 0x7061747465726eull, static_cast<std::uint64_t>(l)}),
+        spec.tile);
     const auto values = noise.render_tile(spec.tile);
     double mean = 0, squares = 0;
     for (double v : values) mean += v;

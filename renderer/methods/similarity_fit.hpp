@@ -22,7 +22,8 @@ struct Similarity {
 // Throws std::invalid_argument with fewer than two samples of positive weight or when all
 // samples coincide.
 Similarity fit_similarity(const std::vector<Eigen::Vector2d>& from,
-                          const std::vector<Eigen::Vector2d>& to, const std::vector<double>& weights);
+                          const std::vector<Eigen::Vector2d>& to,
+                          const std::vector<double>& weights);
 
 // Scale folding: k = ⌊log₂ s⌋, f = log₂ s − k; the pattern is sampled at the two octaves
 // 2^k and 2^(k+1) with weights 1 − f and f (screen size 2^f and 2^(f−1) of the tile's).

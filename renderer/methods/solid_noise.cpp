@@ -22,7 +22,8 @@ std::vector<float> solid_noise(const PatternSpec& spec, int size, int layers, bo
     const double f = g.frequency * to_voxels, a = g.bandwidth * to_voxels;
     const double radius = std::sqrt(-std::log(g.truncation) / pi) / a;
     const double volume = 4.0 / 3.0 * pi * radius * radius * radius;
-    patterns::Rng rng(patterns::hash_combine({seed, 0x736f6c6964ull, static_cast<std::uint64_t>(l)}));
+    patterns::Rng rng(
+        patterns::hash_combine({seed, 0x736f6c6964ull, static_cast<std::uint64_t>(l)}));
     const int count = rng.poisson(g.impulses_per_kernel * static_cast<double>(voxels) / volume);
     const int reach = static_cast<int>(std::ceil(radius));
     std::fill(layer.begin(), layer.end(), 0.0);

@@ -43,15 +43,19 @@ int StyleSpec::layers() const {
     case StyleKind::raw:
     case StyleKind::threshold:
     case StyleKind::xtoon:
-    case StyleKind::stippling: return 1;
+    case StyleKind::stippling:
+      return 1;
     case StyleKind::cross_hatching:
     case StyleKind::color_strokes:
-    case StyleKind::watercolor: return 2;
+    case StyleKind::watercolor:
+      return 2;
     case StyleKind::graphite:
     case StyleKind::chalk:
-    case StyleKind::collage: return 3;
+    case StyleKind::collage:
+      return 3;
     case StyleKind::ink_on_canvas:
-    case StyleKind::painterly: return 4;
+    case StyleKind::painterly:
+      return 4;
   }
   return 1;
 }

@@ -30,10 +30,10 @@ enum class StyleKind {
 
 struct StyleSpec {
   StyleKind kind = StyleKind::threshold;
-  double mu = 0.5;           // threshold position (pattern units, p = 0.5 + n/6)
-  double sigma = 25.0;       // threshold steepness
-  double tone_range = 0.5;   // x-toon map: μ(d) = mu + tone_range (0.5 − d) for diffuse d
-  bool use_color = false;    // strokes over the object's colour instead of paper
+  double mu = 0.5;          // threshold position (pattern units, p = 0.5 + n/6)
+  double sigma = 25.0;      // threshold steepness
+  double tone_range = 0.5;  // x-toon map: μ(d) = mu + tone_range (0.5 − d) for diffuse d
+  bool use_color = false;   // strokes over the object's colour instead of paper
   Eigen::Vector3f ink = Eigen::Vector3f(0, 0, 0);
   Eigen::Vector3f paper = Eigen::Vector3f(1, 1, 1);
   // How many pattern layers the style reads (1..4), and whether they are isotropic.

@@ -31,7 +31,8 @@ inline Scene scene_from(const std::string& json) {
 inline std::vector<double> raw_pattern(const FrameRenderer& renderer) {
   const Image image = renderer.read_color(0);
   EXPECT_EQ(image.bits, 16);
-  std::vector<double> n(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
+  std::vector<double> n(static_cast<std::size_t>(image.width) *
+                        static_cast<std::size_t>(image.height));
   for (std::size_t i = 0; i < n.size(); ++i) n[i] = 8.0 * (image.data16[4 * i] / 65535.0 - 0.5);
   return n;
 }
@@ -97,8 +98,9 @@ inline Spectrum spectrum(const std::vector<double>& image, int width, int height
     }
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
-      crop.at<double>(y, x) *= std::sin(M_PI * (x + 0.5) / size) * std::sin(M_PI * (x + 0.5) / size) *
-                               std::sin(M_PI * (y + 0.5) / size) * std::sin(M_PI * (y + 0.5) / size);
+      crop.at<double>(y, x) *=
+          std::sin(M_PI * (x + 0.5) / size) * std::sin(M_PI * (x + 0.5) / size) *
+          std::sin(M_PI * (y + 0.5) / size) * std::sin(M_PI * (y + 0.5) / size);
   cv::Mat spectrum;
   cv::dft(crop, spectrum, cv::DFT_COMPLEX_OUTPUT);
   double power = 0, weighted = 0;

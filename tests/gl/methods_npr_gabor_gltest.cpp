@@ -23,13 +23,15 @@ NprGaborSettings settings() {
   return s;
 }
 
-// A plane facing the camera at distance z (a still), with `segments` quads per side.
+// A 24-unit plane of 32×32 quads facing the camera at distance z (a still): one quad spans
+// about 230 pixels at z = 1 (N ≈ 1000 kernels per triangle) and 14 at z = 16 (N ≈ 4).
 Scene plane_at(double z) {
   char json[1024];
   std::snprintf(json, sizeof json, R"({"name": "npr", "resolution": [128, 96],
     "camera": {"eye": [0, 0, %.17g], "target": [0, 0, 0], "fov": 35, "near": %.17g, "far": %.17g},
-    "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [%.17g, %.17g]}, "rotate": [90, 0, 0]}]})",
-                z, z * 0.1, z * 10, 2 * z, 2 * z);
+    "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [24, 24], "subdivisions": 32},
+                 "rotate": [90, 0, 0]}]})",
+                z, z * 0.1, z * 10);
   return scene_from(json);
 }
 
@@ -43,15 +45,29 @@ std::vector<double> npr_at(double z, const NprGaborSettings& s, std::uint64_t se
 
 TEST(NprGabor, VarianceAndFrequencyConstantOverA16xZoom) {
   gl_context();
+  // One realisation holds only ~40 independent kernel footprints, so its variance fluctuates by
+  // ~20 %: the test averages 16 seeds (fixed), which leaves ~5 % of sampling error, and uses
+  // E[n²] over the whole frame (the noise has zero mean).
+  constexpr int kSeeds = 16;
   std::vector<double> variance, centroid;
   for (int i = 0; i <= 8; ++i) {
-    // The plane fills the view at every distance; its triangles shrink 16× on screen, so N per
-    // triangle goes from large to below 1.
+    // The plane fills the view at every distance; its triangles shrink 16× on screen.
     const double z = std::pow(16.0, i / 8.0);
-    const auto n = npr_at(z, settings());
-    const auto s = spectrum(n, 128, 96, 64);
-    variance.push_back(s.variance);
-    centroid.push_back(s.centroid);
+    Scene scene = plane_at(z);
+    FrameRenderer renderer(scene, kIds);
+    renderer.render_gbuffer(0);
+    const auto gb = renderer.read_gbuffer(kIds);
+    double v = 0, c = 0;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      const auto n = npr_gabor_render(
+          npr_gabor_points(scene, 0, settings(), static_cast<std::uint64_t>(seed)), gb, settings());
+      double sum = 0;
+      for (double x : n) sum += x * x;
+      v += sum / static_cast<double>(n.size()) / kSeeds;
+      c += spectrum(n, 128, 96, 64).centroid / kSeeds;
+    }
+    variance.push_back(v);
+    centroid.push_back(c);
   }
   auto check = [](const std::vector<double>& v, const char* what) {
     double mean = 0;
@@ -94,7 +110,8 @@ TEST(NprGabor, NoJumpAtPowerOfTwoCrossings) {
     const bool crosses = m_at(z[i]) != m_at(z[i + 1]);
     (crosses ? crossing : inside) = std::max(crosses ? crossing : inside, diff[i]);
   }
-  std::printf("largest frame difference at a crossing %.4f, inside an octave %.4f\n", crossing, inside);
+  std::printf("largest frame difference at a crossing %.4f, inside an octave %.4f\n", crossing,
+              inside);
   EXPECT_GT(crossing, 0.0) << "no power-of-two crossing in the range";
   EXPECT_LE(crossing, 1.1 * inside);
 }
@@ -103,7 +120,8 @@ TEST(NprGabor, SplattingMatchesTheProceduralReference) {
   gl_context();
   // Pitcher with its self-occlusions, default truncation 5 % of the peak: the truncated tail
   // holds e^(−2πa²r²) = 0.25 % of a kernel's energy, so the RMS error is about 0.05σ.
-  Scene scene = load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
+  Scene scene =
+      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
   scene.width = 128;
   scene.height = 96;
   FrameRenderer renderer(scene, kIds);
@@ -134,13 +152,15 @@ TEST(NprGabor, SplattingMatchesTheProceduralReference) {
   const auto reference_tight = npr_gabor_render(points, gb, s);
   double sum_tight = 0;
   for (std::size_t i = 0; i < tight.size(); ++i)
-    if (gb.object_id[i] != 0) sum_tight += (tight[i] - reference_tight[i]) * (tight[i] - reference_tight[i]);
+    if (gb.object_id[i] != 0)
+      sum_tight += (tight[i] - reference_tight[i]) * (tight[i] - reference_tight[i]);
   EXPECT_LT(std::sqrt(sum_tight / static_cast<double>(count)), rms);
 }
 
 TEST(NprGabor, VisibilityTestsAreSwitchable) {
   gl_context();
-  Scene scene = load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
+  Scene scene =
+      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
   scene.width = 128;
   scene.height = 96;
   FrameRenderer renderer(scene, kIds);

@@ -49,7 +49,8 @@ struct Motion {
   const char* scene;
   int frame;
 };
-const Motion kMotions[] = {{"pitcher_translation", 12}, {"pitcher_rotation", 12}, {"pitcher_zoom", 20}};
+const Motion kMotions[] = {
+    {"pitcher_translation", 12}, {"pitcher_rotation", 12}, {"pitcher_zoom", 20}};
 
 double mean_warp_rms(const std::string& method, const Motion& m, nlohmann::json params = {}) {
   Scene scene = shipped(m.scene, method, params);
@@ -64,7 +65,8 @@ TEST(TextureMappingAndSolidTexture, PatternMovesWithTheSurface) {
   for (const auto& m : kMotions) {
     const double sd = mean_warp_rms("shower_door", m);
     const double tm = mean_warp_rms("texture_mapping", m, {{"uv_scale", 1.0}});
-    const double dst = mean_warp_rms("solid_texture", m, {{"resolution", 64}, {"object_scale", 1.0}});
+    const double dst =
+        mean_warp_rms("solid_texture", m, {{"resolution", 64}, {"object_scale", 1.0}});
     std::printf("%s: warp RMS (σ units) SD %.3f TM %.3f DST %.3f\n", m.scene, sd, tm, dst);
     // Bilinear resampling of an 8-pixel-period pattern costs a few % of σ; 0.1σ leaves room
     // for mip-level changes at grazing angles. SD, which stays in place, is off by at least
@@ -118,7 +120,8 @@ TEST(SolidTexture, ScreenFrequencyQuasiConstantUnderA16xDollyUnlikeTextureMappin
   // octaves of 4..32 cycles per unit at distance 1 (periods 76..9.5 px).
   const auto tm = centroids("texture_mapping", {{"uv_scale", 48.0}}, 9);
   const auto dst = centroids("solid_texture", {{"resolution", 64}, {"object_scale", 0.5}}, 9);
-  for (std::size_t i = 0; i < tm.size(); ++i) std::printf("centroid TM %.4f DST %.4f\n", tm[i], dst[i]);
+  for (std::size_t i = 0; i < tm.size(); ++i)
+    std::printf("centroid TM %.4f DST %.4f\n", tm[i], dst[i]);
   std::printf("centroid ratio over a 16x dolly: TM %.2f DST %.2f\n", ratio(tm), ratio(dst));
   EXPECT_LT(ratio(dst), 2.0);
   // 16× in theory; mipmapping blurs the far end (3-pixel period) and the crop's lowest

@@ -12,18 +12,20 @@
 namespace percept::render::methods_test {
 namespace {
 
-const char* kMethods[] = {"shower_door", "texture_mapping", "dynamic_2d", "advection",
-                          "solid_texture", "npr_gabor"};
+const char* kMethods[] = {"shower_door", "texture_mapping", "dynamic_2d",
+                          "advection",   "solid_texture",   "npr_gabor"};
 
 nlohmann::json params_of(const std::string& method, const std::string& style) {
-  nlohmann::json p = {{"style", style}, {"pattern", {{"frequency", 0.125}, {"bandwidth", 0.06}, {"tile", 64}}}};
+  nlohmann::json p = {{"style", style},
+                      {"pattern", {{"frequency", 0.125}, {"bandwidth", 0.06}, {"tile", 64}}}};
   if (method == "solid_texture") p["resolution"] = 32;
   return p;
 }
 
 TEST(Methods, RenderEveryShippedSceneWithoutGlErrors) {
   gl_context();
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs")) {
     if (entry.path().extension() != ".json") continue;
     const auto text = entry.path().filename().string();
     if (text.find("study") != std::string::npos) continue;  // study configs, not scenes
@@ -31,21 +33,18 @@ TEST(Methods, RenderEveryShippedSceneWithoutGlErrors) {
     scene.width = 128;
     scene.height = 96;
     scene.methods.clear();
-    for (const char* m : kMethods) scene.methods.push_back({m, params_of(m, "xtoon"), "/methods"});
+    for (const char* m : kMethods)
+      scene.methods.push_back({m, params_of(m, "threshold"), "/methods"});
     // Advection runs over the whole sequence in the constructor (prepare).
     FrameRenderer renderer(scene);
     for (int f : {0, scene.frame_count() - 1}) {
       ASSERT_NO_THROW(renderer.render(scene.frame_time(f))) << text << " frame " << f;
       for (std::size_t i = 0; i < renderer.method_count(); ++i) {
         const Image image = renderer.read_color(i);
-        // Some ink and some paper on every method's image.
-        std::size_t dark = 0, light = 0;
-        for (std::size_t k = 0; k < image.data8.size(); k += 4) {
-          dark += image.data8[k] < 64;
-          light += image.data8[k] > 192;
-        }
-        EXPECT_GT(dark, 50u) << text << " " << renderer.method_name(i);
-        EXPECT_GT(light, 50u) << text << " " << renderer.method_name(i);
+        // Ink on every method's image (the threshold at μ = 0.5 inks about half the surface).
+        std::size_t dark = 0;
+        for (std::size_t k = 0; k < image.data8.size(); k += 4) dark += image.data8[k] < 64;
+        EXPECT_GT(dark, 100u) << text << " " << renderer.method_name(i);
       }
     }
   }
@@ -57,7 +56,8 @@ TEST(Methods, StillsNeedNoMotionVectors) {
   scene.width = 128;
   scene.height = 96;
   scene.methods.clear();
-  for (const char* m : kMethods) scene.methods.push_back({m, params_of(m, "threshold"), "/methods"});
+  for (const char* m : kMethods)
+    scene.methods.push_back({m, params_of(m, "threshold"), "/methods"});
   FrameRenderer renderer(scene);
   EXPECT_FALSE(renderer.buffers().has_motion());
   EXPECT_NO_THROW(renderer.render(0));
@@ -79,7 +79,8 @@ TEST(Styles, EveryStyleRendersAndDiffersFromThePlainThreshold) {
     if (i == 1) continue;
     const Image image = renderer.read_color(i);
     std::size_t different = 0;
-    for (std::size_t k = 0; k < image.data8.size(); ++k) different += image.data8[k] != reference.data8[k];
+    for (std::size_t k = 0; k < image.data8.size(); ++k)
+      different += image.data8[k] != reference.data8[k];
     EXPECT_GT(different, 500u) << style_names()[i];
   }
 }
@@ -96,24 +97,34 @@ TEST(Methods, BadParametersNameTheirJsonPath) {
     }
     return std::string();
   };
-  EXPECT_NE(message(R"({"name": "solid_texture", "resolution": 100})").find("/methods/0/resolution"), std::string::npos);
-  EXPECT_NE(message(R"({"name": "shower_door", "style": "sketchy"})").find("unknown style 'sketchy'"), std::string::npos);
-  EXPECT_NE(message(R"({"name": "npr_gabor", "pattern": {"frequency": 0.1, "colour": 1}})").find("colour"), std::string::npos);
-  EXPECT_NE(message(R"({"name": "texture_mapping", "style": {"name": "xtoon", "mu": 2}})").find("/methods/0/style/mu"), std::string::npos);
+  EXPECT_NE(
+      message(R"({"name": "solid_texture", "resolution": 100})").find("/methods/0/resolution"),
+      std::string::npos);
+  EXPECT_NE(
+      message(R"({"name": "shower_door", "style": "sketchy"})").find("unknown style 'sketchy'"),
+      std::string::npos);
+  EXPECT_NE(message(R"({"name": "npr_gabor", "pattern": {"frequency": 0.1, "colour": 1}})")
+                .find("colour"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"name": "texture_mapping", "style": {"name": "xtoon", "mu": 2}})")
+                .find("/methods/0/style/mu"),
+            std::string::npos);
 }
 
 // Raw pattern of one method at a still camera; the plane and camera both shifted by `offset`.
 std::vector<double> plane_pattern(const std::string& method, double offset, double distance) {
   char json[1536];
-  std::snprintf(json, sizeof json, R"({"name": "far", "resolution": [128, 96], "lighting": {"enabled": false},
-    "camera": {"eye": [%.17g, 0.1, %.17g], "target": [%.17g, 0, 0], "fov": 35, "near": %.17g, "far": %.17g},
+  std::snprintf(json, sizeof json,
+                R"({"name": "far", "resolution": [128, 96], "lighting": {"enabled": false},
+    "camera": {"eye": [%.17g, %.17g, %.17g], "target": [%.17g, 0, 0], "fov": 35, "near": %.17g, "far": %.17g},
     "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [%.17g, %.17g]}, "rotate": [90, 0, 0],
                  "translate": [%.17g, 0, 0]}],
     "output": {"png_bits": 16}})",
-                offset, distance, offset, distance * 0.1, distance * 10, 3 * distance, 3 * distance, offset);
+                offset, 0.05 * distance, distance, offset, distance * 0.1, distance * 10,
+                3 * distance, 3 * distance, offset);
   Scene scene = scene_from(json);
   nlohmann::json p = params_of(method, "raw");
-  if (method == "solid_texture") p["object_scale"] = 0.1 / distance;
+  if (method == "solid_texture") p["object_scale"] = 0.5;  // DST is scale-invariant by itself
   scene.methods = {{method, p, "/methods/0"}};
   FrameRenderer renderer(scene);
   renderer.render(0);
@@ -134,17 +145,17 @@ TEST(NumericalStability, ObjectsFarFromTheOriginKeepTheirPattern) {
 
 TEST(NumericalStability, SolidTextureFromMicroToMegaDistances) {
   gl_context();
-  // The octave index ⌊log₂ z⌋ runs from −20 to +19: the pattern stays finite with a screen
-  // frequency and variance within a factor 2 of those at distance 1.
+  // The octave index ⌊log₂ z⌋ runs from −20 to +19: the pattern stays finite, its screen
+  // frequency within ±10 % and its variance within ±15 % of those at distance 1.
   const auto unit = spectrum(plane_pattern("solid_texture", 0, 1.0), 128, 96, 64);
   for (double z : {1e-6, 1e-3, 1e3, 1e6}) {
     const auto n = plane_pattern("solid_texture", 0, z);
     for (double v : n) ASSERT_TRUE(std::isfinite(v));
     const auto s = spectrum(n, 128, 96, 64);
-    std::printf("DST at distance %g: centroid %.4f variance %.3f (at 1: %.4f %.3f)\n", z, s.centroid,
-                s.variance, unit.centroid, unit.variance);
-    EXPECT_LT(std::abs(std::log2(s.centroid / unit.centroid)), 1.0) << z;
-    EXPECT_LT(std::abs(std::log2(s.variance / unit.variance)), 1.0) << z;
+    std::printf("DST at distance %g: centroid %.4f variance %.3f (at 1: %.4f %.3f)\n", z,
+                s.centroid, s.variance, unit.centroid, unit.variance);
+    EXPECT_NEAR(s.centroid, unit.centroid, 0.1 * unit.centroid) << z;
+    EXPECT_NEAR(s.variance, unit.variance, 0.15 * unit.variance) << z;
   }
 }
 

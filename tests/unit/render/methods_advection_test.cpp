@@ -88,7 +88,7 @@ TEST(Advection, FollowsARigidTranslation) {
         const double ax = fx - x0, ay = fy - y0;
         auto at = [&](int xx, int yy) { return frames[t][static_cast<std::size_t>(yy * W + xx)]; };
         const double there = (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) +
-                              ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+                             ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
         sum += (here - there) * (here - there);
         shower_door += (at(x, y) - there) * (at(x, y) - there);
         ++count;
@@ -101,7 +101,8 @@ TEST(Advection, FollowsARigidTranslation) {
 
 TEST(Advection, StandardDeviationHoldsAcrossRegenerations) {
   Fixture f;
-  const auto frames = advect_sequence(31, W, H, f.tile, f.layers, false, {10}, translation(0.8, 0.3));
+  const auto frames =
+      advect_sequence(31, W, H, f.tile, f.layers, false, {10}, translation(0.8, 0.3));
   std::vector<double> sd;
   double mean = 0;
   for (const auto& frame : frames) {

@@ -20,9 +20,10 @@ TEST(DstWeights, SumToOneAndKeepTheThreeConstraints) {
     for (double v : a) EXPECT_GE(v, 0.0) << s;
   }
   const auto start = dst_weights(0.0), end = dst_weights(1.0);
-  EXPECT_EQ(start[0], 0.0);  // the first octave appears at the start of the cycle
+  EXPECT_EQ(start[0], 0.0);         // the first octave appears at the start of the cycle
   EXPECT_NEAR(end[3], 0.0, 1e-16);  // the last disappears at its end
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(end[static_cast<std::size_t>(i)], start[static_cast<std::size_t>(i) + 1], 1e-16);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(end[static_cast<std::size_t>(i)], start[static_cast<std::size_t>(i) + 1], 1e-16);
 }
 
 TEST(ZoomCycle, ExactAtPowersOfTwoAndFarFromOne) {
@@ -132,7 +133,8 @@ TEST(Styles, XtoonMapHasMoreInkInDarkerTones) {
   for (int j = 1; j < D; ++j) EXPECT_LT(ink(j), ink(j - 1)) << j;
   for (int j = 0; j < D; ++j)
     for (int i = 1; i < P; ++i)
-      EXPECT_GE(map[static_cast<std::size_t>(j * P + i)], map[static_cast<std::size_t>(j * P + i - 1)]);
+      EXPECT_GE(map[static_cast<std::size_t>(j * P + i)],
+                map[static_cast<std::size_t>(j * P + i - 1)]);
 }
 
 }  // namespace

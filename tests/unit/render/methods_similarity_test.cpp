@@ -20,8 +20,9 @@ std::vector<Eigen::Vector2d> random_points(std::mt19937& rng, int n, double spre
 TEST(SimilarityFit, RecoversASyntheticSimilarityTo1e6) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> w(0.1, 5.0);
-  for (const Similarity& truth : {Similarity{1.0, 0.0, {3.5, -2.25}}, Similarity{1.37, 0.41, {-40, 12}},
-                                 Similarity{0.25, -2.9, {100, 300}}, Similarity{16.0, 3.1, {0, 0}}}) {
+  for (const Similarity& truth :
+       {Similarity{1.0, 0.0, {3.5, -2.25}}, Similarity{1.37, 0.41, {-40, 12}},
+        Similarity{0.25, -2.9, {100, 300}}, Similarity{16.0, 3.1, {0, 0}}}) {
     const auto from = random_points(rng, 200, 150);
     std::vector<Eigen::Vector2d> to;
     std::vector<double> weights;
@@ -34,7 +35,8 @@ TEST(SimilarityFit, RecoversASyntheticSimilarityTo1e6) {
     EXPECT_NEAR(std::remainder(fit.angle - truth.angle, 2 * M_PI), 0.0, 1e-6);
     EXPECT_NEAR(fit.translation.x(), truth.translation.x(), 1e-6);
     EXPECT_NEAR(fit.translation.y(), truth.translation.y(), 1e-6);
-    for (std::size_t i = 0; i < from.size(); ++i) EXPECT_LT((fit.apply(from[i]) - to[i]).norm(), 1e-6);
+    for (std::size_t i = 0; i < from.size(); ++i)
+      EXPECT_LT((fit.apply(from[i]) - to[i]).norm(), 1e-6);
   }
 }
 
