@@ -19,6 +19,7 @@ class Advection final : public PatternMethod {
   explicit Advection(config::Node& params, const Scene& scene) : PatternMethod(params) {
     const double seconds = params.number_in("period", 1e-3, 1e6, 1.0);
     settings_.period = std::max(1, static_cast<int>(std::lround(seconds * scene.fps)));
+    settings_.distortion_weight = params.number_in("distortion_weight", 0.0, 1e3, 1.0);
   }
   std::string name() const override { return "advection"; }
   BufferSet buffers() const override { return GBufferPatternPass::needs(); }

@@ -68,6 +68,21 @@ void advect(const Coordinates& from, const GBufferImages& here, const std::vecto
     }
 }
 
+// ‖J − I‖_F of a layer's coordinates at pixel (i, j), one-sided differences inside the image
+// (0 where a neighbour is invalid: no evidence of distortion).
+double distortion(const Coordinates& c, int w, int h, int i, int j) {
+  const auto k =
+      static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i);
+  const int di = i + 1 < w ? 1 : -1, dj = j + 1 < h ? 1 : -1;
+  const auto kx = static_cast<std::size_t>(static_cast<long long>(k) + di);
+  const auto ky =
+      static_cast<std::size_t>(static_cast<long long>(k) + static_cast<long long>(dj) * w);
+  if (w < 2 || h < 2 || !c.valid[kx] || !c.valid[ky]) return 0.0;
+  const double j00 = (c.x[kx] - c.x[k]) * di - 1, j10 = (c.y[kx] - c.y[k]) * di;
+  const double j01 = (c.x[ky] - c.x[k]) * dj, j11 = (c.y[ky] - c.y[k]) * dj - 1;
+  return std::sqrt(j00 * j00 + j10 * j10 + j01 * j01 + j11 * j11);
+}
+
 }  // namespace
 
 float PatternTile::sample(double x, double y, int layer) const {
@@ -143,6 +158,12 @@ std::vector<std::vector<float>> advect_sequence(int frames, int w, int h, const 
         frame.resize(n * L);
         for (std::size_t k = 0; k < n; ++k) {
           double wf = (1 - a) * f.valid[k], wb = a * backward.valid[k];
+          if (settings.distortion_weight > 0) {
+            const int i = static_cast<int>(k % static_cast<std::size_t>(w));
+            const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+            wf /= 1 + settings.distortion_weight * distortion(f, w, h, i, j);
+            wb /= 1 + settings.distortion_weight * distortion(backward, w, h, i, j);
+          }
           if (wf + wb <= 0) wf = 1;  // neither layer valid: the restarted forward layer
           for (std::size_t l = 0; l < L; ++l) {
             const double rho = wf > 0 && wb > 0 ? pattern_autocorrelation(layers[l], isotropic,

@@ -3,7 +3,8 @@
 // CPU. Every `period` frames both layers are regenerated (pattern coordinates = the pixel):
 // within a cycle [s0, s1] the forward layer is advected from s0 along motion_prev, the backward
 // layer from s1 back along motion_next. They are blended with weights (1 − a, a), a the
-// position in the cycle, a layer's weight dropping to 0 where it is invalid (disoccluded since
+// position in the cycle (each divided by 1 + κ D for the layer's local distortion D), a layer's
+// weight dropping to 0 where it is invalid (disoccluded since
 // s0 for the forward layer: the backward layer covers it). The blend preserves variance: it is
 // divided by the standard deviation of the weighted sum of the two (correlated) samples of the
 // stationary pattern, sqrt(w_f² + w_b² + 2 w_f w_b ρ(c_f − c_b)) with ρ the pattern's
@@ -30,6 +31,10 @@ double pattern_autocorrelation(const patterns::GaborParams& gabor, bool isotropi
 
 struct AdvectionSettings {
   int period = 25;  // frames between regenerations
+  // Per pixel, each layer's weight is divided by 1 + distortion_weight · D, D = ‖J − I‖ (the
+  // Frobenius norm of the coordinates' Jacobian minus the identity, by finite differences):
+  // the blend favours the less distorted layer. 0 turns it off.
+  double distortion_weight = 1.0;
 };
 
 // Motion buffers (motion_prev, motion_next, object_id) of a frame, rows top first.

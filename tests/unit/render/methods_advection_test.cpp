@@ -112,6 +112,16 @@ TEST(Advection, StandardDeviationHoldsAcrossRegenerations) {
   for (std::size_t t = 0; t < sd.size(); ++t) EXPECT_NEAR(sd[t], mean, 0.1 * mean) << "frame " << t;
 }
 
+TEST(Advection, DistortionWeightingLeavesRigidMotionAlone) {
+  // A rigid translation has J = I: the distortion weights change nothing (to float rounding).
+  Fixture f;
+  AdvectionSettings on{10, 1.0}, off{10, 0.0};
+  const auto a = advect_sequence(11, W, H, f.tile, f.layers, false, on, translation(1.5, 0.5));
+  const auto b = advect_sequence(11, W, H, f.tile, f.layers, false, off, translation(1.5, 0.5));
+  for (std::size_t t = 0; t < a.size(); ++t)
+    for (std::size_t k = 0; k < a[t].size(); ++k) ASSERT_NEAR(a[t][k], b[t][k], 1e-4);
+}
+
 TEST(Advection, AutocorrelationIsOneAtZeroAndDecays) {
   Fixture f;
   EXPECT_DOUBLE_EQ(pattern_autocorrelation(f.layers[0], false, 0, 0), 1.0);
