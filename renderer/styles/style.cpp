@@ -24,6 +24,7 @@ constexpr Named kStyles[] = {
     {"painterly", StyleKind::painterly},
     {"watercolor", StyleKind::watercolor},
     {"collage", StyleKind::collage},
+    {"hatching", StyleKind::xtoon},  // binary hatching: the x-toon map on the anisotropic layer
 };
 
 Eigen::Vector3f read_color(config::Node& node, std::string_view key, Eigen::Vector3f fallback) {

@@ -112,7 +112,8 @@ TEST(Methods, BadParametersNameTheirJsonPath) {
 }
 
 // Raw pattern of one method at a still camera; the plane and camera both shifted by `offset`.
-std::vector<double> plane_pattern(const std::string& method, double offset, double distance) {
+std::vector<double> plane_pattern(const std::string& method, double offset, double distance,
+                                  const nlohmann::json& extra = nlohmann::json::object()) {
   char json[1536];
   std::snprintf(json, sizeof json,
                 R"({"name": "far", "resolution": [128, 96], "lighting": {"enabled": false},
@@ -125,6 +126,7 @@ std::vector<double> plane_pattern(const std::string& method, double offset, doub
   Scene scene = scene_from(json);
   nlohmann::json p = params_of(method, "raw");
   if (method == "solid_texture") p["object_scale"] = 0.5;  // DST is scale-invariant by itself
+  for (const auto& [key, value] : extra.items()) p[key] = value;
   scene.methods = {{method, p, "/methods/0"}};
   FrameRenderer renderer(scene);
   renderer.render(0);
@@ -157,6 +159,27 @@ TEST(NumericalStability, SolidTextureFromMicroToMegaDistances) {
     EXPECT_NEAR(s.centroid, unit.centroid, 0.1 * unit.centroid) << z;
     EXPECT_NEAR(s.variance, unit.variance, 0.15 * unit.variance) << z;
   }
+}
+
+}  // namespace
+}  // namespace percept::render::methods_test
+
+namespace percept::render::methods_test {
+namespace {
+
+TEST(SolidTexture, ProceduralModeMatchesTheRasterStatistics) {
+  gl_context();
+  // Same Gabor parameters, two syntheses: the raster cube (64³) and the per-fragment sparse
+  // convolution normalised by its analytic variance. Screen frequency within ±15 %, variance
+  // within ±30 % (one realisation of 128×96 pixels).
+  const auto raster =
+      spectrum(plane_pattern("solid_texture", 0, 1, {{"resolution", 64}}), 128, 96, 64);
+  const auto procedural =
+      spectrum(plane_pattern("solid_texture", 0, 1, {{"mode", "procedural"}}), 128, 96, 64);
+  std::printf("DST raster: centroid %.4f variance %.3f; procedural: %.4f %.3f\n", raster.centroid,
+              raster.variance, procedural.centroid, procedural.variance);
+  EXPECT_NEAR(procedural.centroid, raster.centroid, 0.15 * raster.centroid);
+  EXPECT_NEAR(procedural.variance, raster.variance, 0.3 * raster.variance);
 }
 
 }  // namespace

@@ -112,6 +112,32 @@ TEST(Advection, StandardDeviationHoldsAcrossRegenerations) {
   for (std::size_t t = 0; t < sd.size(); ++t) EXPECT_NEAR(sd[t], mean, 0.1 * mean) << "frame " << t;
 }
 
+TEST(Advection, DisoccludedPixelsAreCoveredByTheBackwardLayer) {
+  // A strip x < 10 appears at every frame (its motion_prev mask is 0, as at a disocclusion):
+  // there the forward layer is invalid, so the frame shows the backward layer alone, whose
+  // coordinates are the pixel moved to the end of the cycle: p + (s1 − t) v.
+  Fixture f;
+  const double vx = 1.0, vy = 0.0;
+  auto base = translation(vx, vy);
+  MotionSource strip = [&](int frame) {
+    auto g = base(frame);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < 10; ++x) g.motion_prev[3 * g.index(x, y) + 2] = 0.0f;
+    return g;
+  };
+  const int period = 8;
+  const auto frames = advect_sequence(9, W, H, f.tile, f.layers, false, {period, 0.0}, strip);
+  for (int t = 1; t < period; ++t)
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < 10; ++x) {
+        const double expected =
+            f.tile.sample(x + 0.5 + (period - t) * vx, y + 0.5 + (period - t) * vy, 0);
+        ASSERT_NEAR(frames[static_cast<std::size_t>(t)][static_cast<std::size_t>(y * W + x)],
+                    expected, 1e-4)
+            << "frame " << t << " pixel " << x << "," << y;
+      }
+}
+
 TEST(Advection, DistortionWeightingLeavesRigidMotionAlone) {
   // A rigid translation has J = I: the distortion weights change nothing (to float rounding).
   Fixture f;
