@@ -50,7 +50,10 @@ void advect(const Coordinates& from, const GBufferImages& here, const std::vecto
       for (int n = 0; n < 4; ++n) {
         const int xx = x0 + (n & 1), yy = y0 + (n >> 1);
         const double weight = ((n & 1) ? ax : 1 - ax) * ((n >> 1) ? ay : 1 - ay);
-        if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+        if (xx < 0 || yy < 0 || xx >= w || yy >= h) {
+          if (weight > 0) any_valid = false;  // the source is only partly known: restart
+          continue;
+        }
         const auto m = here.index(xx, yy);
         if (there_ids[m] != here.object_id[k]) continue;
         if (weight > 0 && !from.valid[m]) any_valid = false;
