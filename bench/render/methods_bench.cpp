@@ -33,6 +33,8 @@ void method_frame(benchmark::State& state, const std::string& method, int width,
   scene.methods = {{"plain", nlohmann::json::object(), "/methods/0"},
                    {method, {{"style", "xtoon"}}, "/methods/1"}};
   FrameRenderer renderer(scene);
+  renderer.render(0);  // warm-up: shader compilation (llvmpipe JIT) and first-use allocations
+  FrameRenderer::finish_gl();
   double plain = 0, stylized = 0;
   int frame = 0;
   for (auto _ : state) {
