@@ -38,7 +38,11 @@ float gabor3(vec3 x, int layer) {
                           (u_seed + uint(layer) * 2654435761u));
         int count = int(u_impulses + next(state));
         for (int m = 0; m < count; ++m) {
-          vec3 p = (vec3(c) + vec3(next(state), next(state), next(state))) * u_radius;
+          // One draw per statement: the order of the stream must not depend on the compiler.
+          float rx = next(state);
+          float ry = next(state);
+          float rz = next(state);
+          vec3 p = (vec3(c) + vec3(rx, ry, rz)) * u_radius;
           float w = 2.0 * next(state) - 1.0;
           vec3 d = u_direction[layer];
           if (u_isotropic != 0) {
