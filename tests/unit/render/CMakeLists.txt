@@ -9,3 +9,8 @@ percept_add_test(render_fractalize_cli_test LABELS integration
 percept_add_test(render_scene_unit_test LABELS unit
   SOURCES scene_unit_test.cpp projection_fixture_test.cpp LIBS percept_render)
 target_include_directories(render_scene_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
+percept_add_test(render_methods_test LABELS unit
+  SOURCES methods_blend_test.cpp methods_similarity_test.cpp methods_advection_test.cpp
+  LIBS percept_render)
+target_include_directories(render_methods_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer
+  ${PROJECT_SOURCE_DIR}/renderer/include)
