@@ -3,29 +3,19 @@
 // pattern read back from the "raw" style (16-bit: n = 8 (v − 0.5)), warping frame t+1 into t,
 // and the spectral centroid of a crop (OpenCV's DFT).
 #include <cmath>
-#include <memory>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "percept/core/config.hpp"
-#include "percept/render/context.hpp"
+#include "gl_scene_support.hpp"
 #include "percept/render/frame_renderer.hpp"
-#include "percept/render/scene.hpp"
 
 namespace percept::render::methods_test {
 
-inline Context& gl_context() {
-  static std::unique_ptr<Context> context = create_context({Backend::osmesa});
-  context->make_current();
-  return *context;
-}
-
-inline Scene scene_from(const std::string& json) {
-  return parse_scene(config::Document::parse(json, "test-scene.json"), ".");
-}
+using test::gl_context;  // one context per process, shared with the core GL tests
+using test::scene_from;
 
 // The raw pattern (first layer) of method 0: n per pixel, rows top first.
 inline std::vector<double> raw_pattern(const FrameRenderer& renderer) {

@@ -1,12 +1,12 @@
 #include "crypto.hpp"
 
 #include <openssl/crypto.h>
-#include <openssl/evp.h>
 #include <openssl/rand.h>
 
 #include <vector>
 
 #include "percept/core/errors.hpp"
+#include "percept/core/sha256.hpp"
 
 namespace percept::server::crypto {
 namespace {
@@ -26,14 +26,6 @@ std::string random_hex(std::size_t bytes) {
   if (RAND_bytes(buf.data(), static_cast<int>(bytes)) != 1)
     throw RuntimeError("the system random generator failed");
   return to_hex(buf.data(), bytes);
-}
-
-std::string sha256_hex(std::string_view data) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  if (EVP_Digest(data.data(), data.size(), digest, &length, EVP_sha256(), nullptr) != 1)
-    throw RuntimeError("SHA-256 failed");
-  return to_hex(digest, length);
 }
 
 bool constant_time_equal(std::string_view a, std::string_view b) {
