@@ -35,11 +35,25 @@ Scene plane_at(double z) {
   return scene_from(json);
 }
 
-std::vector<double> npr_at(double z, const NprGaborSettings& s, std::uint64_t seed = 9) {
-  Scene scene = plane_at(z);
+// The ids and depth of a scene at time t, read back for the CPU splatter.
+GBufferImages id_buffers(const Scene& scene, double t) {
   FrameRenderer renderer(scene, kIds);
-  renderer.render_gbuffer(0);
-  const auto gb = renderer.read_gbuffer(kIds);
+  renderer.render_gbuffer(t);
+  return renderer.read_gbuffer(kIds);
+}
+
+// The pitcher turning about its vertical axis (self-occlusions), at 128×96.
+Scene small_pitcher() {
+  Scene scene =
+      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
+  scene.width = 128;
+  scene.height = 96;
+  return scene;
+}
+
+std::vector<double> npr_at(double z, const NprGaborSettings& s, std::uint64_t seed = 9) {
+  const Scene scene = plane_at(z);
+  const auto gb = id_buffers(scene, 0);
   return npr_gabor_render(npr_gabor_points(scene, 0, s, seed), gb, s);
 }
 
@@ -53,10 +67,8 @@ TEST(NprGabor, VarianceAndFrequencyConstantOverA16xZoom) {
   for (int i = 0; i <= 8; ++i) {
     // The plane fills the view at every distance; its triangles shrink 16× on screen.
     const double z = std::pow(16.0, i / 8.0);
-    Scene scene = plane_at(z);
-    FrameRenderer renderer(scene, kIds);
-    renderer.render_gbuffer(0);
-    const auto gb = renderer.read_gbuffer(kIds);
+    const Scene scene = plane_at(z);
+    const auto gb = id_buffers(scene, 0);
     double v = 0, c = 0;
     for (int seed = 0; seed < kSeeds; ++seed) {
       const auto n = npr_gabor_render(
@@ -120,13 +132,8 @@ TEST(NprGabor, SplattingMatchesTheProceduralReference) {
   gl_context();
   // Pitcher with its self-occlusions, default truncation 5 % of the peak: the truncated tail
   // holds e^(−2πa²r²) = 0.25 % of a kernel's energy, so the RMS error is about 0.05σ.
-  Scene scene =
-      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
-  scene.width = 128;
-  scene.height = 96;
-  FrameRenderer renderer(scene, kIds);
-  renderer.render_gbuffer(0.3);
-  const auto gb = renderer.read_gbuffer(kIds);
+  const Scene scene = small_pitcher();
+  const auto gb = id_buffers(scene, 0.3);
   auto s = settings();
   const auto points = npr_gabor_points(scene, 0.3, s, 4);
   const auto splat = npr_gabor_render(points, gb, s);
@@ -159,13 +166,8 @@ TEST(NprGabor, SplattingMatchesTheProceduralReference) {
 
 TEST(NprGabor, VisibilityTestsAreSwitchable) {
   gl_context();
-  Scene scene =
-      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
-  scene.width = 128;
-  scene.height = 96;
-  FrameRenderer renderer(scene, kIds);
-  renderer.render_gbuffer(0.0);
-  const auto gb = renderer.read_gbuffer(kIds);
+  const Scene scene = small_pitcher();
+  const auto gb = id_buffers(scene, 0.0);
   auto s = settings();
   const auto points = npr_gabor_points(scene, 0, s, 4);
   const auto object = npr_gabor_render(points, gb, s);

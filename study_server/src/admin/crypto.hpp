@@ -10,7 +10,7 @@
 namespace percept::server::crypto {
 
 std::string random_hex(std::size_t bytes);  // from the OS CSPRNG (RAND_bytes)
-using percept::sha256_hex;  // core/, OpenSSL EVP
+using percept::sha256_hex;                  // core/, OpenSSL EVP
 bool constant_time_equal(std::string_view a, std::string_view b);
 
 }  // namespace percept::server::crypto
