@@ -18,7 +18,11 @@ import time
 
 import numpy as np
 import scipy
-from scipy import optimize, special, stats
+from scipy import stats
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tests",
+                                "fixtures", "analysis"))
+from generate import case_v_fit as fixture_case_v_fit  # noqa: E402
 
 JUDGES, ITEMS, B, SEED = 10000, 20, 200, 7
 PRIOR = 0.5
@@ -32,32 +36,8 @@ def make_positions(rng):
 
 
 def case_v_fit(wins):
-    n = wins.shape[0]
-    w = wins + PRIOR / 2
-    np.fill_diagonal(w, 0)
-
-    def nll(q):
-        d = q[:, None] - q[None, :]
-        return -(w * special.log_ndtr(d)).sum() + 0.5 * n * q.mean() ** 2
-
-    def grad(q):
-        d = q[:, None] - q[None, :]
-        lam = np.exp(-0.5 * d * d - special.log_ndtr(d)) / np.sqrt(2 * np.pi)
-        g = w * lam
-        return -(g.sum(1) - g.sum(0)) + q.mean()
-
-    def hess(q):
-        d = q[:, None] - q[None, :]
-        lam = np.exp(-0.5 * d * d - special.log_ndtr(d)) / np.sqrt(2 * np.pi)
-        h = w * lam * (d + lam)
-        h = h + h.T
-        H = -h
-        np.fill_diagonal(H, h.sum(1))
-        return H + 1.0 / n
-
-    res = optimize.minimize(nll, np.zeros(n), jac=grad, hess=hess, method="trust-exact",
-                            options={"gtol": 1e-10})
-    return res.x - res.x.mean()
+    # The same scipy fit that made the Case V fixtures, at the bench's looser tolerance.
+    return fixture_case_v_fit(wins, PRIOR, gtol=1e-10)
 
 
 def scipy_task(P):
