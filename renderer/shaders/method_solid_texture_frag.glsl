@@ -64,6 +64,12 @@ vec4 sample_solid(vec3 x) {
   return v;
 }
 
+// fract((m mod 4) g) for irrational g: the four octaves in use (four consecutive m) get four
+// different, non-dyadic shifts (in tiles). Period 4 in m: at z and 16 z the pattern is the same.
+vec3 octave_shift(int m) {
+  return fract(float(m & 3) * vec3(0.6180339887, 0.4142135624, 0.7320508076));
+}
+
 void main() {
   o_surface = surface();
   // ⌊log₂ z⌋ and s from the binary exponent: exact far from z = 1.
@@ -73,10 +79,16 @@ void main() {
   int k = e - 1;
   if (s >= 1.0) { s -= 1.0; k += 1; }
   float a1 = s / 2.0, a2 = 0.5 - s / 6.0, a3 = 1.0 / 3.0 - s / 6.0, a4 = 1.0 / 6.0 - s / 6.0;
-  // 2^(i−1) x / 2^k with the power of two applied exactly (ldexp).
+  // 2^(i−1) x / 2^k with the power of two applied exactly (ldexp), plus a shift that depends on
+  // the absolute octave m = i − 1 − k only (so octave i of cycle k + 1 is octave i + 1 of
+  // cycle k, as before: the zoom cycles stay continuous). Without it every octave reads the same
+  // texel at the object origin, and a periodic raster at every dyadic lattice point, where the
+  // four octaves add up coherently (variance up to (Σα)² = 1 instead of Σα²).
   vec3 x = v_object_position * u_object_scale;
-  vec4 n = a1 * sample_solid(ldexp(x, ivec3(-k))) + a2 * sample_solid(ldexp(x, ivec3(1 - k))) +
-           a3 * sample_solid(ldexp(x, ivec3(2 - k))) + a4 * sample_solid(ldexp(x, ivec3(3 - k)));
+  vec4 n = a1 * sample_solid(ldexp(x, ivec3(-k)) + octave_shift(-k)) +
+           a2 * sample_solid(ldexp(x, ivec3(1 - k)) + octave_shift(1 - k)) +
+           a3 * sample_solid(ldexp(x, ivec3(2 - k)) + octave_shift(2 - k)) +
+           a4 * sample_solid(ldexp(x, ivec3(3 - k)) + octave_shift(3 - k));
   if (u_variance_preserving != 0) n /= sqrt(a1 * a1 + a2 * a2 + a3 * a3 + a4 * a4);
   o_pattern = n;
 }

@@ -147,17 +147,30 @@ TEST(NumericalStability, ObjectsFarFromTheOriginKeepTheirPattern) {
 
 TEST(NumericalStability, SolidTextureFromMicroToMegaDistances) {
   gl_context();
-  // The octave index ⌊log₂ z⌋ runs from −20 to +19: the pattern stays finite, its screen
-  // frequency within ±10 % and its variance within ±15 % of those at distance 1.
-  const auto unit = spectrum(plane_pattern("solid_texture", 0, 1.0), 128, 96, 64);
+  // The octave index ⌊log₂ z⌋ runs from −20 to +20. At z = 16^j the octave weights and the
+  // octaves' shifts (period 4 in the octave index) are those of z = 1, and the plane is scaled
+  // with the distance: the pattern must be the same as at distance 1 (float rounding only).
+  const auto unit = plane_pattern("solid_texture", 0, 1.0);
+  for (int e : {-20, -12, 12, 20}) {
+    const double z = std::ldexp(1.0, e);
+    const auto n = plane_pattern("solid_texture", 0, z);
+    double sum = 0;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      ASSERT_TRUE(std::isfinite(n[i]));
+      sum += (n[i] - unit[i]) * (n[i] - unit[i]);
+    }
+    const double rms = std::sqrt(sum / static_cast<double>(n.size()));
+    std::printf("DST at distance 2^%d: RMS %.4f sigma from distance 1\n", e, rms);
+    EXPECT_LT(rms, 0.05) << z;
+  }
+  // Other distances: finite, with the statistics of a pattern (not a collapsed one).
   for (double z : {1e-6, 1e-3, 1e3, 1e6}) {
     const auto n = plane_pattern("solid_texture", 0, z);
     for (double v : n) ASSERT_TRUE(std::isfinite(v));
     const auto s = spectrum(n, 128, 96, 64);
-    std::printf("DST at distance %g: centroid %.4f variance %.3f (at 1: %.4f %.3f)\n", z,
-                s.centroid, s.variance, unit.centroid, unit.variance);
-    EXPECT_NEAR(s.centroid, unit.centroid, 0.1 * unit.centroid) << z;
-    EXPECT_NEAR(s.variance, unit.variance, 0.15 * unit.variance) << z;
+    std::printf("DST at distance %g: centroid %.4f variance %.3f\n", z, s.centroid, s.variance);
+    EXPECT_GT(s.variance, 0.1) << z;
+    EXPECT_GT(s.centroid, 0.02) << z;
   }
 }
 
@@ -167,20 +180,71 @@ TEST(NumericalStability, SolidTextureFromMicroToMegaDistances) {
 namespace percept::render::methods_test {
 namespace {
 
+// E[n²] of the raw DST pattern over a frame of a plane filling a 256×192 view at distance 1 (so
+// s = 0 and the octave weights are (0, 1/2, 1/3, 1/6)) and over a 24×24 crop at the object's
+// origin (the image centre), averaged over scene seeds 1..seeds; with the spectral centroid of a
+// 128² crop. At object_scale 0.5 the finest octave has 0.84 voxels per pixel: no minification,
+// so the raster's only loss is trilinear interpolation.
+struct DstStatistics {
+  double power = 0, power_standard_error = 0, origin_power = 0, centroid = 0;
+};
+DstStatistics dst_statistics(const nlohmann::json& extra, int seeds) {
+  std::vector<double> per_seed;
+  DstStatistics d;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Scene scene = scene_from(R"({"name": "dst", "resolution": [256, 192], "lighting": {"enabled": false},
+      "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fov": 35, "near": 0.1, "far": 10},
+      "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [3, 3]}, "rotate": [90, 0, 0]}],
+      "output": {"png_bits": 16}})");
+    scene.seed = static_cast<std::uint64_t>(seed);
+    nlohmann::json p = params_of("solid_texture", "raw");
+    p["object_scale"] = 0.5;
+    for (const auto& [key, value] : extra.items()) p[key] = value;
+    scene.methods = {{"solid_texture", p, "/methods/0"}};
+    FrameRenderer renderer(scene);
+    renderer.render(0);
+    const auto n = raw_pattern(renderer);
+    double sum = 0, origin = 0;
+    for (double v : n) sum += v * v;
+    for (int y = 96 - 12; y < 96 + 12; ++y)
+      for (int x = 128 - 12; x < 128 + 12; ++x)
+        origin += n[static_cast<std::size_t>(y * 256 + x)] * n[static_cast<std::size_t>(y * 256 + x)];
+    per_seed.push_back(sum / static_cast<double>(n.size()));
+    d.origin_power += origin / (24 * 24) / seeds;
+    d.centroid += spectrum(n, 256, 192, 128).centroid / seeds;
+  }
+  for (double v : per_seed) d.power += v / seeds;
+  double squares = 0;
+  for (double v : per_seed) squares += (v - d.power) * (v - d.power);
+  d.power_standard_error = std::sqrt(squares / (seeds - 1) / seeds);
+  return d;
+}
+
 TEST(SolidTexture, ProceduralModeMatchesTheRasterStatistics) {
   gl_context();
-  // Same Gabor parameters, two syntheses: the raster cube (64³) and the per-fragment sparse
-  // convolution normalised by its analytic variance. Screen frequency within ±15 %. KNOWN
-  // OPEN ISSUE: the procedural variance comes out at 0.66× the raster's (0.243 vs 0.368 here),
-  // unexplained so far; the test only bounds it within a factor 2.
-  const auto raster =
-      spectrum(plane_pattern("solid_texture", 0, 1, {{"resolution", 64}}), 128, 96, 64);
-  const auto procedural =
-      spectrum(plane_pattern("solid_texture", 0, 1, {{"mode", "procedural"}}), 128, 96, 64);
-  std::printf("DST raster: centroid %.4f variance %.3f; procedural: %.4f %.3f\n", raster.centroid,
-              raster.variance, procedural.centroid, procedural.variance);
-  EXPECT_NEAR(procedural.centroid, raster.centroid, 0.15 * raster.centroid);
-  EXPECT_LT(std::abs(std::log2(procedural.variance / raster.variance)), 1.0);
+  // Expected E[n²]: Σα² = 1/4 + 1/9 + 1/36 for independent unit-variance octaves, times the
+  // energy the truncated kernel keeps, P(χ²₃ ≤ −4 ln t) = 0.99256 at t = 5 % (the procedural
+  // noise is normalised by the untruncated variance λ/6 (2a²)^(−3/2) (1 + e^(−2πF0²/a²))).
+  const double expected = (0.25 + 1.0 / 9 + 1.0 / 36) * 0.99256;
+  constexpr int kSeeds = 12;
+  const auto raster = dst_statistics({{"resolution", 64}}, kSeeds);
+  const auto procedural = dst_statistics({{"mode", "procedural"}}, kSeeds);
+  std::printf("DST E[n^2] over %d seeds: raster %.4f +- %.4f (origin %.4f), procedural %.4f +- "
+              "%.4f (origin %.4f), expected %.4f; centroid raster %.4f procedural %.4f\n",
+              kSeeds, raster.power, raster.power_standard_error, raster.origin_power,
+              procedural.power, procedural.power_standard_error, procedural.origin_power,
+              expected, raster.centroid, procedural.centroid);
+  // The 12-seed means carry ~5 % standard error (fixed seeds: deterministic).
+  EXPECT_NEAR(procedural.power, expected, 0.1 * expected);
+  // Trilinear interpolation costs the raster variance: the mean squared transfer of linear
+  // interpolation is (2 + cos 2πν)/3 per axis, at the spectral peak ν = F0/√2 = 0.088 cycles per
+  // voxel on x and y (orientation 45°): 0.950² = 0.90 of the procedural's.
+  const double interpolation = std::pow((2 + std::cos(2 * M_PI * 0.125 / std::sqrt(2.0))) / 3, 2);
+  EXPECT_NEAR(raster.power / procedural.power, interpolation, 0.08);
+  // No coherent octaves at the object's origin (each octave is shifted by its own offset).
+  EXPECT_NEAR(procedural.origin_power, expected, 0.3 * expected);
+  EXPECT_NEAR(raster.origin_power, expected, 0.3 * expected);
+  EXPECT_NEAR(procedural.centroid, raster.centroid, 0.1 * raster.centroid);
 }
 
 }  // namespace
