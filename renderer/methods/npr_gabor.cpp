@@ -20,9 +20,18 @@ class NprGabor final : public PatternMethod {
           v->number_in("depth_tolerance", 0.0, 1.0, settings_.depth_tolerance);
       settings_.object_test = v->boolean("object", settings_.object_test);
       settings_.triangle_test = v->boolean("triangle", settings_.triangle_test);
+      settings_.depth_blur = v->number_in("depth_blur", 0.0, 64.0, settings_.depth_blur);
       v->finish();
     }
     settings_.reference = params.one_of("mode", {"splat", "reference"}, "splat") == "reference";
+    if (params.has("direction")) {
+      const auto d = params.numbers("direction");
+      if (d.size() != 3 || !(Vec3(d[0], d[1], d[2]).norm() > 0))
+        params.fail_at("direction", "expected a non-zero object-space vector [x, y, z]");
+      settings_.use_direction = true;
+      settings_.direction = Vec3(d[0], d[1], d[2]).normalized();
+    }
+    settings_.frequency_gain = params.number_in("frequency_from_shading", -4.0, 4.0, 0.0);
   }
   std::string name() const override { return "npr_gabor"; }
   BufferSet buffers() const override {
@@ -34,7 +43,8 @@ class NprGabor final : public PatternMethod {
  protected:
   void prepare_pattern(const Scene& scene) override { pass_.emplace(scene.width, scene.height); }
   void render_pattern(const MethodFrame& frame) override {
-    const auto gb = frame.gbuffer.read({Buffer::object_id, Buffer::triangle_id, Buffer::depth});
+    const auto gb = frame.gbuffer.read(
+        {Buffer::object_id, Buffer::triangle_id, Buffer::depth, Buffer::diffuse});
     std::vector<float> rgba(
         4 * static_cast<std::size_t>(gb.width) * static_cast<std::size_t>(gb.height), 0.0f);
     for (int l = 0; l < layers(); ++l) {

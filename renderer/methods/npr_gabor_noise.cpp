@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "percept/render/patterns/random.hpp"
 
@@ -51,6 +52,16 @@ std::vector<TrianglePoint> triangle_points(std::uint64_t seed, std::uint64_t obj
   return points;
 }
 
+std::optional<double> projected_angle(const Mat4& mvp, const Vec4& c, const Vec3& d, int width,
+                                      int height) {
+  // d/dε of the window position of c + ε mvp (d, 0), at ε = 0.
+  const Vec4 dc = mvp * Vec4(d.x(), d.y(), d.z(), 0.0);
+  const double dx = (dc.x() * c.w() - c.x() * dc.w()) / (c.w() * c.w()) * 0.5 * width;
+  const double dy = -(dc.y() * c.w() - c.y() * dc.w()) / (c.w() * c.w()) * 0.5 * height;
+  if (!(std::hypot(dx, dy) > 1e-9 * d.norm() * width / std::abs(c.w()))) return std::nullopt;
+  return std::atan2(dy, dx);
+}
+
 std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
                                            const NprGaborSettings& settings, std::uint64_t seed) {
   std::vector<SurfacePoint> points;
@@ -89,14 +100,54 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
         p.object = static_cast<std::uint32_t>(o + 1);
         p.triangle = tri;
         p.weight = t.weight * (k < lod.full ? 1.0 : lod.alpha);
-        p.cos_omega = std::cos(t.omega);
-        p.sin_omega = std::sin(t.omega);
+        double omega = t.omega;
+        if (settings.use_direction)
+          if (const auto angle =
+                  projected_angle(mvp, c, settings.direction, scene.width, scene.height))
+            omega += *angle;
+        p.cos_omega = std::cos(omega);
+        p.sin_omega = std::sin(omega);
         points.push_back(p);
       }
     }
   }
   return points;
 }
+
+namespace {
+// The depth buffer blurred by a Gaussian of σ pixels, the background set beyond every surface.
+std::vector<double> blurred_depth(const GBufferImages& gb, double sigma) {
+  const int w = gb.width, h = gb.height;
+  double far = 0;
+  for (std::size_t i = 0; i < gb.depth.size(); ++i)
+    if (gb.object_id[i] != 0) far = std::max(far, static_cast<double>(gb.depth[i]));
+  far = far > 0 ? 2 * far : 1.0;  // the background: beyond every surface
+  std::vector<double> in(gb.depth.size()), tmp(in.size()), out(in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) in[i] = gb.object_id[i] != 0 ? gb.depth[i] : far;
+  const int r = static_cast<int>(std::ceil(3 * sigma));
+  std::vector<double> kernel(static_cast<std::size_t>(2 * r + 1));
+  for (int k = -r; k <= r; ++k)
+    kernel[static_cast<std::size_t>(k + r)] = std::exp(-0.5 * k * k / (sigma * sigma));
+  // Separable, clamped at the borders, normalised by the weights used.
+  auto pass = [&](const std::vector<double>& from, std::vector<double>& to, bool horizontal) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        double sum = 0, weight = 0;
+        for (int k = -r; k <= r; ++k) {
+          const int xx = horizontal ? x + k : x, yy = horizontal ? y : y + k;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+          const double kw = kernel[static_cast<std::size_t>(k + r)];
+          sum += kw * from[gb.index(xx, yy)];
+          weight += kw;
+        }
+        to[gb.index(x, y)] = sum / weight;
+      }
+  };
+  pass(in, tmp, true);
+  pass(tmp, out, false);
+  return out;
+}
+}  // namespace
 
 std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
                                      const GBufferImages& gb, const NprGaborSettings& s) {
@@ -106,15 +157,34 @@ std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
   const double a2 = g.bandwidth * g.bandwidth;
   const double radius = std::sqrt(-std::log(g.truncation) / pi) / g.bandwidth;
   const double scale = g.magnitude / std::sqrt(s.variance());
+  const std::vector<double> blurred =
+      s.depth_blur > 0 ? blurred_depth(gb, s.depth_blur) : std::vector<double>();
+  if (s.frequency_gain != 0 && gb.diffuse.size() != gb.object_id.size())
+    throw std::invalid_argument("NPR Gabor: frequency from shading needs the diffuse buffer");
+  // ∫g² ∝ 1 + cos 2φ e^(−2πF²/a²): the kernel energy at F relative to F0's.
+  auto energy = [&](double f) { return 1.0 + std::cos(2 * g.phase) * std::exp(-2 * pi * f * f / a2); };
   for (const auto& p : points) {
     const int px = static_cast<int>(std::floor(p.x)), py = static_cast<int>(std::floor(p.y));
     if (px < 0 || py < 0 || px >= w || py >= h) continue;
-    // Point visibility: its own pixel shows its object at its depth (or its triangle).
     const auto own = gb.index(px, py);
-    if (gb.object_id[own] != p.object) continue;
-    if (gb.triangle_id[own] != p.triangle &&
-        std::abs(gb.depth[own] - p.depth) > s.depth_tolerance * p.depth)
-      continue;
+    double weight = p.weight;
+    if (s.depth_blur > 0) {
+      // Fuzzy visibility against the blurred depth.
+      const double excess = (p.depth - blurred[own]) / (s.depth_tolerance * p.depth);
+      weight *= std::clamp(1.0 - excess, 0.0, 1.0);
+      if (weight == 0) continue;
+    } else {
+      // Point visibility: its own pixel shows its object at its depth (or its triangle).
+      if (gb.object_id[own] != p.object) continue;
+      if (gb.triangle_id[own] != p.triangle &&
+          std::abs(gb.depth[own] - p.depth) > s.depth_tolerance * p.depth)
+        continue;
+    }
+    double frequency = g.frequency;
+    if (s.frequency_gain != 0) {
+      frequency *= std::exp2(s.frequency_gain * (0.5 - gb.diffuse[own]));
+      weight *= std::sqrt(energy(g.frequency) / energy(frequency));
+    }
     int x0 = 0, x1 = w - 1, y0 = 0, y1 = h - 1;
     if (!s.reference) {
       x0 = std::max(0, static_cast<int>(std::floor(p.x - radius)));
@@ -134,8 +204,8 @@ std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
         if (s.triangle_test && (gb.object_id[i] != p.object || gb.triangle_id[i] != p.triangle))
           continue;
         if (s.depth_test && std::abs(gb.depth[i] - p.depth) > s.depth_tolerance * p.depth) continue;
-        out[i] += p.weight * std::exp(-pi * a2 * r2) *
-                  std::cos(2 * pi * g.frequency * (dx * p.cos_omega + dy * p.sin_omega) + g.phase);
+        out[i] += weight * std::exp(-pi * a2 * r2) *
+                  std::cos(2 * pi * frequency * (dx * p.cos_omega + dy * p.sin_omega) + g.phase);
       }
     }
   }

@@ -7,6 +7,7 @@
 // α(N) = sqrt(N/M − 1); for N < 1 one point of weight sqrt(N). Both keep Σ weight² = N, hence the
 // noise's variance and power spectrum.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "percept/render/gbuffer.hpp"
@@ -26,6 +27,19 @@ struct NprGaborSettings {
   patterns::GaborParams gabor;  // pixels; truncation sets the splat radius and λ
   bool depth_test = false;      // pixel depth within depth_tolerance (relative) of the kernel's
   double depth_tolerance = 0.05;
+  // Fuzzy point visibility (Luft & Deussen 2006): > 0 replaces the binary test of the kernel's
+  // own pixel by a weight that falls linearly from 1 where the kernel's depth z is at most the
+  // Gaussian-blurred depth (σ = depth_blur pixels; background counts as far) to 0 at
+  // blurred + depth_tolerance · z, so kernels fade in and out at occlusions instead of popping.
+  double depth_blur = 0;
+  // Local control (thesis §7.3). Orientation: when `use_direction`, each kernel's ω is the screen
+  // angle of the object-space `direction` projected at the kernel, plus the pattern's ω0 (and
+  // its spread). Frequency: F = F0 · 2^(frequency_gain · (0.5 − d)), d the diffuse shading at the
+  // kernel's pixel (darker tones, finer strokes when the gain is positive); each kernel's weight
+  // keeps its energy that of F0.
+  bool use_direction = false;
+  Vec3 direction = Vec3::UnitX();
+  double frequency_gain = 0;
   bool object_test = true;     // pixel on the kernel's object
   bool triangle_test = false;  // pixel on the kernel's triangle
   bool reference = false;      // no truncation: every kernel at every pixel (ground truth)
@@ -43,6 +57,12 @@ struct SurfacePoint {
   double cos_omega, sin_omega;
 };
 
+// Screen angle (radians, image x right, y down) of the object-space direction d at the clip-space
+// point c of an object whose model-view-projection is mvp; nullopt when d projects to (almost)
+// nothing (seen end-on).
+std::optional<double> projected_angle(const Mat4& mvp, const Vec4& c, const Vec3& d, int width,
+                                      int height);
+
 // The first `count` points of a triangle's stream: barycentric (b1, b2), kernel weight w_k and
 // orientation. The k-th point depends only on (seed, object, triangle, k): the prefix property.
 struct TrianglePoint {
@@ -58,7 +78,7 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
 
 // Splats the visible points (their own pixel shows their object at their depth) with the
 // switchable per-pixel tests; unit variance; rows top first. `gbuffer` needs object_id,
-// triangle_id and depth.
+// triangle_id and depth, and diffuse when frequency_gain ≠ 0.
 std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
                                      const GBufferImages& gbuffer,
                                      const NprGaborSettings& settings);

@@ -11,7 +11,7 @@
 namespace percept::render::methods_test {
 namespace {
 
-const BufferSet kIds = {Buffer::object_id, Buffer::triangle_id, Buffer::depth};
+const BufferSet kIds = {Buffer::object_id, Buffer::triangle_id, Buffer::depth, Buffer::diffuse};
 
 NprGaborSettings settings() {
   NprGaborSettings s;
@@ -191,6 +191,155 @@ TEST(NprGabor, VisibilityTestsAreSwitchable) {
       ASSERT_EQ(object[i], 0.0);
     }
   }
+}
+
+// Dominant orientation (radians, mod π, image x right, y down) of a crop's power spectrum: half
+// the angle of the power-weighted mean of e^(2iφ).
+double dominant_orientation(const std::vector<double>& n, int width, int height, int size) {
+  cv::Mat crop(size, size, CV_64F);
+  const int x0 = (width - size) / 2, y0 = (height - size) / 2;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x)
+      crop.at<double>(y, x) = n[static_cast<std::size_t>((y0 + y) * width + x0 + x)] *
+                              std::pow(std::sin(M_PI * (x + 0.5) / size), 2) *
+                              std::pow(std::sin(M_PI * (y + 0.5) / size), 2);
+  cv::Mat f;
+  cv::dft(crop, f, cv::DFT_COMPLEX_OUTPUT);
+  double c = 0, s = 0;
+  for (int v = 0; v < size; ++v)
+    for (int u = 0; u < size; ++u) {
+      const auto z = f.at<cv::Vec2d>(v, u);
+      const double fu = u <= size / 2 ? u : u - size, fv = v <= size / 2 ? v : v - size;
+      if (fu == 0 && fv == 0) continue;
+      const double p = z[0] * z[0] + z[1] * z[1], phi = std::atan2(fv, fu);
+      c += p * std::cos(2 * phi);
+      s += p * std::sin(2 * phi);
+    }
+  return 0.5 * std::atan2(s, c);
+}
+
+// A plane facing the camera at distance 2, turned by `roll` degrees about the view axis, lit
+// head-on with diffuse shading `diffuse` (ambient 0).
+Scene lit_plane(double roll, double diffuse) {
+  char json[1024];
+  std::snprintf(json, sizeof json, R"({"name": "npr", "resolution": [128, 96],
+    "lighting": {"enabled": true, "direction": [0, 0, -1], "intensity": %.17g, "ambient": 0},
+    "camera": {"eye": [0, 0, 2], "target": [0, 0, 0], "fov": 35, "near": 0.2, "far": 20},
+    "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [6, 6], "subdivisions": 16},
+                 "rotate": [90, 0, %.17g]}]})",
+                diffuse, roll);
+  return scene_from(json);
+}
+
+std::vector<double> npr_on(const Scene& scene, const NprGaborSettings& s, std::uint64_t seed) {
+  const auto gb = id_buffers(scene, 0);
+  return npr_gabor_render(npr_gabor_points(scene, 0, s, seed), gb, s);
+}
+
+TEST(NprGabor, OrientationFollowsTheProjectedDirectionField) {
+  gl_context();
+  // Object-space direction x: when the plane rolls by β on screen, the kernels turn with it
+  // (expected screen orientation −β, y down); a constant orientation stays at ω0 = 0.
+  auto s = settings();
+  s.gabor.orientation = 0;
+  for (double roll : {0.0, 30.0, 75.0, 120.0}) {
+    const Scene scene = lit_plane(roll, 1.0);
+    // Mean signed error over 8 seeds (one 64² crop's estimate scatters by a few degrees).
+    double oriented = 0, fixed = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      s.use_direction = true;
+      const double a = dominant_orientation(npr_on(scene, s, seed), 128, 96, 64);
+      oriented += std::remainder(a + roll * M_PI / 180, M_PI) * 180 / M_PI / 8;
+      s.use_direction = false;
+      fixed += std::remainder(dominant_orientation(npr_on(scene, s, seed), 128, 96, 64), M_PI) *
+               180 / M_PI / 8;
+    }
+    std::printf("roll %g: orientation error with the direction field %.2f deg, constant %.2f deg\n",
+                roll, oriented, fixed);
+    EXPECT_LT(std::abs(oriented), 3.0) << roll;
+    EXPECT_LT(std::abs(fixed), 3.0) << roll;
+  }
+}
+
+TEST(NprGabor, FrequencyFollowsShading) {
+  gl_context();
+  // F = F0 2^(gain (0.5 − d)): with gain 1 the spectral centroid falls monotonically as the
+  // diffuse shading d rises, by 2^(d2 − d1) between two shadings; the variance stays put.
+  auto s = settings();
+  s.gabor.bandwidth = 0.03;  // a narrow band: the centroid tracks F
+  s.frequency_gain = 1.0;
+  std::vector<double> d = {0.1, 0.3, 0.5, 0.7, 0.9}, centroid, variance;
+  for (double di : d) {
+    double c = 0, v = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      const auto n = npr_on(lit_plane(0, di), s, seed);
+      const auto sp = spectrum(n, 128, 96, 64);
+      c += sp.centroid / 8;
+      double sum = 0;
+      for (double x : n) sum += x * x;
+      v += sum / static_cast<double>(n.size()) / 8;
+    }
+    centroid.push_back(c);
+    variance.push_back(v);
+    std::printf("diffuse %.1f: centroid %.4f (F %.4f) variance %.3f\n", di, c,
+                s.gabor.frequency * std::exp2(0.5 - di), v);
+  }
+  for (std::size_t i = 1; i < d.size(); ++i) {
+    EXPECT_LT(centroid[i], centroid[i - 1]) << d[i];
+    EXPECT_NEAR(variance[i], variance[0], 0.15 * variance[0]) << d[i];
+  }
+  const double ratio = centroid.front() / centroid.back(), expected = std::exp2(0.8);
+  std::printf("centroid ratio d = 0.1 / 0.9: %.3f (F ratio %.3f)\n", ratio, expected);
+  EXPECT_NEAR(ratio, expected, 0.1 * expected);
+}
+
+// An occluder strip sliding slowly (a fraction of a pixel per frame) across a plane: the largest
+// change of the noise between consecutive frames, over pixels that show the plane in both.
+double largest_jump(const NprGaborSettings& s) {
+  double largest = 0;
+  std::vector<double> previous;
+  std::vector<std::uint32_t> previous_ids;
+  for (int f = 0; f <= 24; ++f) {
+    char json[1024];
+    std::snprintf(json, sizeof json, R"({"name": "slide", "resolution": [128, 96],
+      "camera": {"eye": [0, 0, 2], "target": [0, 0, 0], "fov": 35, "near": 0.2, "far": 20},
+      "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [6, 6], "subdivisions": 16},
+                   "rotate": [90, 0, 0]},
+                  {"name": "strip", "mesh": {"type": "plane", "size": [0.2, 3]}, "rotate": [90, 0, 0],
+                   "translate": [%.17g, 0, 1]}]})",
+                  -0.1 + 0.0005 * f);
+    const Scene scene = scene_from(json);
+    const auto gb = id_buffers(scene, 0);
+    auto n = npr_gabor_render(npr_gabor_points(scene, 0, s, 3), gb, s);
+    if (!previous.empty())
+      for (std::size_t i = 0; i < n.size(); ++i)
+        if (gb.object_id[i] == 1 && previous_ids[i] == 1)
+          largest = std::max(largest, std::abs(n[i] - previous[i]));
+    previous = std::move(n);
+    previous_ids = gb.object_id;
+  }
+  return largest;
+}
+
+TEST(NprGabor, BlurredDepthFadesKernelsInsteadOfPopping) {
+  gl_context();
+  auto s = settings();
+  s.depth_tolerance = 0.05;
+  const double hard = largest_jump(s);
+  s.depth_blur = 4;
+  const double fuzzy = largest_jump(s);
+  std::printf("largest frame-to-frame jump under a sliding occluder: hard %.3f, blurred depth %.3f\n",
+              hard, fuzzy);
+  EXPECT_LT(fuzzy, 0.5 * hard);
+  // Away from depth edges the blurred test keeps every kernel: a lone plane is unchanged.
+  const Scene scene = lit_plane(0, 1.0);
+  auto sharp = settings();
+  const auto a = npr_on(scene, sharp, 5);
+  sharp.depth_blur = 4;
+  const auto b = npr_on(scene, sharp, 5);
+  double largest = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) largest = std::max(largest, std::abs(a[i] - b[i]));
+  EXPECT_LT(largest, 1e-9);
 }
 
 }  // namespace
