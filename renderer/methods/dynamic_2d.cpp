@@ -1,15 +1,18 @@
 // "dynamic_2d" (D2D, after Breslav et al. 2007): per object, the 2D similarity that best fits
 // the screen motion of sample points of its surface, accumulated from frame 0 and applied to
 // the 2D pattern, with the scale folded into one octave. Samples: triangle centroids, weighted
-// by their projected area when front-facing and in front of the camera (no occlusion test: the
-// samples are computed on the CPU from the exact poses, so stills and single frames need no
-// motion buffers).
+// by their projected area when front-facing, in front of the camera and visible in both frames
+// of the pair. Visibility comes from the method's own id + depth render of each frame (not the
+// frame's G-buffer: the fit of frame f needs every frame before it), so stills need no motion
+// buffers. A sample is visible when its pixel shows its triangle, or its object within 1 % of
+// its depth (centroids of triangles smaller than a pixel).
 #include <cmath>
 #include <map>
 
 #include "methods/pattern_method.hpp"
 #include "methods/registry.hpp"
 #include "methods/similarity_fit.hpp"
+#include "passes/gbuffer_pass.hpp"
 #include "passes/scene_gpu.hpp"
 
 namespace percept::render {
@@ -20,7 +23,8 @@ class Dynamic2D final : public PatternMethod {
   explicit Dynamic2D(config::Node& params)
       : PatternMethod(params),
         samples_(static_cast<int>(params.integer("samples", 1000))),
-        variance_preserving_(params.boolean("variance_preserving", true)) {
+        variance_preserving_(params.boolean("variance_preserving", true)),
+        visibility_(params.boolean("visibility", true)) {
     if (samples_ < 3) params.fail_at("samples", "expected at least 3 samples per object");
   }
   std::string name() const override { return "dynamic_2d"; }
@@ -34,6 +38,7 @@ class Dynamic2D final : public PatternMethod {
     transforms_.assign(scene.objects.size(), {Similarity{}});
   }
   void render_pattern(const MethodFrame& frame) override {
+    if (visibility_) update_transforms(frame);
     const auto& p = *program_;
     p.use();
     glBindTextureUnit(0, tile_.id());
@@ -49,7 +54,7 @@ class Dynamic2D final : public PatternMethod {
     p.set("u_ambient", static_cast<float>(frame.scene.light.ambient));
     p.set("u_lighting", frame.scene.light.enabled ? 1 : 0);
     for (std::size_t i = 0; i < frame.gpu.size(); ++i) {
-      const Similarity t = transform(i, frame.frame);
+      const Similarity t = transform(i, frame.frame, visibility_ ? &frame.gpu : nullptr);
       const auto fold = fold_scale(t.scale);
       p.set("u_inverse", t.matrix().inverse().cast<float>().eval());
       p.set("u_k", fold.k);
@@ -62,9 +67,41 @@ class Dynamic2D final : public PatternMethod {
   }
 
  private:
-  // Window coordinates (GL, y up) of the samples of `object` at frame f, with weights.
+  // The fits up to this frame, each from the id + depth renders of its two frames. They run
+  // before the pattern's draws: the visibility renders rebind the framebuffer, restored after.
+  void update_transforms(const MethodFrame& frame) {
+    GLint framebuffer = 0, viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    // Frame by frame, every object: each frame's visibility is rendered once.
+    for (int f = 1; f <= frame.frame; ++f)
+      for (std::size_t i = 0; i < frame.gpu.size(); ++i) transform(i, f, &frame.gpu);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  }
+  // Object id, triangle id and depth of frame f (the last two frames are kept).
+  const GBufferImages& visibility(int f, const SceneGpu& gpu) {
+    for (auto& [frame, images] : visibility_cache_)
+      if (frame == f) return images;
+    const BufferSet ids = {Buffer::object_id, Buffer::triangle_id, Buffer::depth};
+    auto images = visibility_pass_.render(*scene_, gpu, scene_->frame_time(f), ids).read(ids);
+    if (visibility_cache_.size() >= 2) visibility_cache_.erase(visibility_cache_.begin());
+    visibility_cache_.emplace_back(f, std::move(images));
+    return visibility_cache_.back().second;
+  }
+  static bool visible(const GBufferImages& v, const Eigen::Vector2d& window, double depth,
+                      std::uint32_t object, std::uint32_t triangle) {
+    const int x = static_cast<int>(std::floor(window.x()));
+    const int y = v.height - 1 - static_cast<int>(std::floor(window.y()));  // rows top first
+    if (x < 0 || y < 0 || x >= v.width || y >= v.height) return false;
+    const auto k = v.index(x, y);
+    if (v.object_id[k] != object) return false;
+    return v.triangle_id[k] == triangle || std::abs(v.depth[k] - depth) <= 0.01 * depth;
+  }
+  // Window coordinates (GL, y up) of the samples of `object` at frame f, with weights (0 for
+  // samples hidden in `v` when given).
   void project(std::size_t object, int f, std::vector<Eigen::Vector2d>& points,
-               std::vector<double>& weights) const {
+               std::vector<double>& weights, const GBufferImages* v) const {
     const Scene& scene = *scene_;
     const double t = scene.frame_time(f);
     const Mat4 mvp = scene.camera.projection(t, scene.aspect()) * scene.camera.view(t) *
@@ -77,26 +114,35 @@ class Dynamic2D final : public PatternMethod {
     weights.clear();
     for (std::size_t tri = 0; tri < triangles; tri += step) {
       Eigen::Vector2d w[3];
+      Vec4 clip[3];
       bool behind = false;
-      for (int v = 0; v < 3; ++v) {
-        const auto& q = mesh.positions[mesh.indices[3 * tri + static_cast<std::size_t>(v)]];
-        const Vec4 clip = mvp * Vec4(q[0], q[1], q[2], 1.0);
-        if (clip.w() <= 0) behind = true;
-        w[v] = Eigen::Vector2d((clip.x() / clip.w() * 0.5 + 0.5) * scene.width,
-                               (clip.y() / clip.w() * 0.5 + 0.5) * scene.height);
+      for (int k = 0; k < 3; ++k) {
+        const auto& q = mesh.positions[mesh.indices[3 * tri + static_cast<std::size_t>(k)]];
+        clip[k] = mvp * Vec4(q[0], q[1], q[2], 1.0);
+        if (clip[k].w() <= 0) behind = true;
+        w[k] = Eigen::Vector2d((clip[k].x() / clip[k].w() * 0.5 + 0.5) * scene.width,
+                               (clip[k].y() / clip[k].w() * 0.5 + 0.5) * scene.height);
       }
       const double area =
           0.5 * ((w[1] - w[0]).x() * (w[2] - w[0]).y() - (w[1] - w[0]).y() * (w[2] - w[0]).x());
-      points.push_back((w[0] + w[1] + w[2]) / 3.0);
-      weights.push_back(!behind && area > 0 ? area : 0.0);  // front-facing (CCW)
+      // The centroid of the triangle in object space, projected (clip space is affine in it).
+      const Vec4 c = (clip[0] + clip[1] + clip[2]) / 3.0;
+      const Eigen::Vector2d centroid((c.x() / c.w() * 0.5 + 0.5) * scene.width,
+                                     (c.y() / c.w() * 0.5 + 0.5) * scene.height);
+      points.push_back(centroid);
+      const bool front = !behind && area > 0;  // front-facing (CCW), in front of the camera
+      const bool seen = front && (!v || visible(*v, centroid, c.w(),
+                                                static_cast<std::uint32_t>(object + 1),
+                                                static_cast<std::uint32_t>(tri)));
+      weights.push_back(seen ? area : 0.0);
     }
   }
   // Similarity of the frame pair (f − 1 → f), weighted by the earlier frame's samples.
-  Similarity step(std::size_t object, int f) const {
+  Similarity step(std::size_t object, int f, const SceneGpu* gpu) {
     std::vector<Eigen::Vector2d> a, b;
     std::vector<double> wa, wb;
-    project(object, f - 1, a, wa);
-    project(object, f, b, wb);
+    project(object, f - 1, a, wa, gpu ? &visibility(f - 1, *gpu) : nullptr);
+    project(object, f, b, wb, gpu ? &visibility(f, *gpu) : nullptr);
     for (std::size_t i = 0; i < wa.size(); ++i) wa[i] = std::min(wa[i], wb[i]) > 0 ? wa[i] : 0.0;
     try {
       return fit_similarity(a, b, wa);
@@ -104,15 +150,18 @@ class Dynamic2D final : public PatternMethod {
       return Similarity{};  // object not visible: the pattern stays where it is
     }
   }
-  Similarity transform(std::size_t object, int frame) {
+  // `gpu` null: no visibility test.
+  Similarity transform(std::size_t object, int frame, const SceneGpu* gpu) {
     auto& cache = transforms_[object];
     while (static_cast<int>(cache.size()) <= frame)
-      cache.push_back(step(object, static_cast<int>(cache.size())).after(cache.back()));
+      cache.push_back(step(object, static_cast<int>(cache.size()), gpu).after(cache.back()));
     return cache[static_cast<std::size_t>(std::max(frame, 0))];
   }
 
   int samples_;
-  bool variance_preserving_;
+  bool variance_preserving_, visibility_;
+  GBufferPass visibility_pass_;
+  std::vector<std::pair<int, GBufferImages>> visibility_cache_;
   const Scene* scene_ = nullptr;
   std::vector<std::vector<Similarity>> transforms_;  // per object, per frame from 0
   gl::Texture tile_;

@@ -38,8 +38,8 @@ inline Frame render_frame(FrameRenderer& renderer, double t) {
 
 // RMS (in units of the pattern's standard deviation, 1) between frame a and frame b warped back
 // along a's next-frame motion, over pixels visible in both whose landing 2x2 neighbourhood lies
-// on the same object, `margin` pixels inside the image.
-inline double warp_rms(const Frame& a, const Frame& b, int margin = 2) {
+// on the same object, `margin` pixels inside the image; only object `only` when it is not 0.
+inline double warp_rms(const Frame& a, const Frame& b, int margin = 2, std::uint32_t only = 0) {
   const int w = a.gbuffer.width, h = a.gbuffer.height;
   double sum = 0;
   std::size_t count = 0;
@@ -47,7 +47,8 @@ inline double warp_rms(const Frame& a, const Frame& b, int margin = 2) {
     for (int x = margin; x < w - margin; ++x) {
       const auto i = a.gbuffer.index(x, y);
       const auto id = a.gbuffer.object_id[i];
-      if (id == 0 || a.gbuffer.motion_next[3 * i + 2] < 0.5f) continue;
+      if (id == 0 || (only != 0 && id != only) || a.gbuffer.motion_next[3 * i + 2] < 0.5f)
+        continue;
       const double fx = x + a.gbuffer.motion_next[3 * i], fy = y + a.gbuffer.motion_next[3 * i + 1];
       const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
       if (x0 < margin || y0 < margin || x0 + 1 >= w - margin || y0 + 1 >= h - margin) continue;

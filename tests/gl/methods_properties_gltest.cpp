@@ -135,6 +135,36 @@ TEST(Dynamic2D, ScreenSizeConstantUnderZoom) {
   EXPECT_LT(ratio(d2d), 2.0);
 }
 
+TEST(Dynamic2D, HiddenSamplesDoNotPullTheFit) {
+  gl_context();
+  // A plane yawing ±30° (its screen motion is no similarity: the near side moves more), its
+  // left half hidden by a still occluder in front. Fitting only the visible samples follows the
+  // visible half better than fitting every front-facing sample.
+  auto run = [](bool visibility) {
+    Scene scene = scene_from(R"({"name": "occluded", "resolution": [128, 96], "fps": 25,
+      "duration": 2, "lighting": {"enabled": false},
+      "camera": {"eye": [0, 0, 3], "target": [0, 0, 0], "fov": 35},
+      "objects": [
+        {"name": "plane", "mesh": {"type": "plane", "size": [1.6, 1.6], "subdivisions": 24},
+         "animation": {"interpolation": "linear", "keys": [
+           {"time": 0, "rotate": [90, -30, 0]}, {"time": 2, "rotate": [90, 30, 0]}]}},
+        {"name": "occluder", "mesh": {"type": "plane", "size": [1, 2]}, "rotate": [90, 0, 0],
+         "translate": [-0.5, 0, 1.5]}],
+      "output": {"png_bits": 16}})");
+    scene.methods = {{"dynamic_2d",
+                      {{"style", "raw"}, {"pattern", kPattern}, {"visibility", visibility}},
+                      "/methods/0"}};
+    FrameRenderer renderer(scene, kExtra);
+    const Frame a = render_frame(renderer, scene.frame_time(20));
+    const Frame b = render_frame(renderer, scene.frame_time(21));
+    return warp_rms(a, b, 2, 1);
+  };
+  const double seen = run(true), all = run(false);
+  std::printf("D2D warp RMS on the visible half: visible samples %.4f, all samples %.4f\n", seen,
+              all);
+  EXPECT_LT(seen, 0.8 * all);
+}
+
 TEST(SolidTexture, NoJumpAtAZoomCycleBoundary) {
   gl_context();
   // Distance 1.6 → 2.6 in 50 frames: z = 2 (a cycle boundary) between frames 19 and 20.
