@@ -31,13 +31,12 @@ class PlainMethod final : public Method {
     const FramePose pose = pose_at(scene, frame.time);
     const auto& p = *program_;
     p.use();
-    p.set("u_view_projection", to_float(pose.projection * pose.view));
     p.set("u_light_direction", scene.light.direction.cast<float>().eval());
     p.set("u_light_intensity", static_cast<float>(scene.light.intensity));
     p.set("u_ambient", static_cast<float>(scene.light.ambient));
     p.set("u_lighting", scene.light.enabled ? 1 : 0);
     for (std::size_t i = 0; i < frame.gpu.size(); ++i) {
-      p.set("u_model", to_float(pose.models[i]));
+      p.set("u_model_view_projection", to_float(pose.projection * pose.view * pose.models[i]));
       p.set("u_normal_matrix", normal_matrix(pose.models[i]));
       p.set("u_color", scene.objects[i].color.cast<float>().eval());
       frame.gpu.draw(i);

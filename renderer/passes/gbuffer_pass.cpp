@@ -217,7 +217,6 @@ const GBufferTargets& GBufferPass::render(const Scene& scene, const SceneGpu& gp
   const FramePose pose = pose_at(scene, t);
   const FramePose before = wanted.has(Buffer::motion_prev) ? pose_at(scene, t - dt) : pose;
   const FramePose after = wanted.has(Buffer::motion_next) ? pose_at(scene, t + dt) : pose;
-  program.set("u_view", to_float(pose.view));
   program.set("u_projection", to_float(pose.projection));
   program.set("u_light_direction", scene.light.direction.cast<float>().eval());
   program.set("u_light_intensity", static_cast<float>(scene.light.intensity));
@@ -230,7 +229,9 @@ const GBufferTargets& GBufferPass::render(const Scene& scene, const SceneGpu& gp
   glBindTextureUnit(0, prev_.color.id());
   glBindTextureUnit(1, next_.color.id());
   for (std::size_t i = 0; i < gpu.size(); ++i) {
-    program.set("u_model", to_float(pose.models[i]));
+    // Model-view in double, rounded once: far from the origin the float product would lose the
+    // object's position relative to the eye.
+    program.set("u_model_view", to_float(pose.view * pose.models[i]));
     program.set("u_normal_matrix", normal_matrix(pose.models[i]));
     // Products in double, then rounded once: the motion is as exact as float clip space allows.
     program.set("u_prev_mvp", to_float(before.projection * before.view * before.models[i]));
