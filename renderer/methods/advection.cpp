@@ -1,7 +1,9 @@
 // "advection" (Adv, after Bousseau et al. 2007): bidirectional texture advection along the
-// exact motion vectors. It needs the whole animation, so prepare() runs an offline pass over
-// the sequence (its own G-buffer renders of every frame's motion) and keeps each frame's
-// pattern (layers × 4 bytes per pixel per frame); render() only styles the stored frame.
+// exact motion vectors. It needs the animation ahead of the frame (the backward layer starts at
+// the end of the regeneration cycle), so it streams an offline pass over the sequence one cycle
+// at a time: the first frame of a cycle runs its own G-buffer renders of the cycle's motion and
+// advects both layers; the cycle's frames are kept until the next cycle starts (memory
+// O(period), not O(sequence)).
 #include <cmath>
 
 #include "methods/advection_sequence.hpp"
@@ -33,18 +35,24 @@ class Advection final : public PatternMethod {
     for (int l = 0; l < layers(); ++l)
       layer_params.push_back(pattern().layer(l, style().isotropic()));
     const int frames = scene.still() ? 1 : scene.frame_count();
-    SceneGpu gpu(scene);
-    GBufferPass gbuffer;
-    const BufferSet wanted = {Buffer::motion_prev, Buffer::motion_next, Buffer::object_id};
-    auto motion = [&](int frame) {
-      return gbuffer.render(scene, gpu, scene.frame_time(frame), wanted).read(wanted);
+    gpu_.emplace(scene);
+    const Scene* s = &scene;
+    auto motion = [this, s](int frame) {
+      const BufferSet wanted = {Buffer::motion_prev, Buffer::motion_next, Buffer::object_id};
+      return gbuffer_.render(*s, *gpu_, s->frame_time(frame), wanted).read(wanted);
     };
-    frames_ = advect_sequence(frames, scene.width, scene.height, tile, layer_params,
-                              style().isotropic(), settings_, motion);
+    stream_.emplace(frames, scene.width, scene.height, std::move(tile), std::move(layer_params),
+                    style().isotropic(), settings_, motion);
   }
   void render_pattern(const MethodFrame& frame) override {
-    const int f = std::clamp(frame.frame, 0, static_cast<int>(frames_.size()) - 1);
-    const auto& values = frames_[static_cast<std::size_t>(f)];
+    const int f = std::clamp(frame.frame, 0, stream_->frames() - 1);
+    // A new cycle renders motion buffers into its own framebuffer: restore the pattern's.
+    GLint framebuffer = 0, viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    const auto& values = stream_->frame(f);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     const auto L = static_cast<std::size_t>(layers());
     const std::size_t n = values.size() / L;
     rgba_.assign(4 * n, 0.0f);
@@ -55,7 +63,9 @@ class Advection final : public PatternMethod {
 
  private:
   AdvectionSettings settings_;
-  std::vector<std::vector<float>> frames_;
+  std::optional<SceneGpu> gpu_;
+  GBufferPass gbuffer_;
+  std::optional<AdvectionStream> stream_;
   std::vector<float> rgba_;
   std::optional<GBufferPatternPass> pass_;
 };

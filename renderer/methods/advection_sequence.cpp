@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace percept::render {
 namespace {
@@ -113,76 +114,121 @@ double pattern_autocorrelation(const patterns::GaborParams& g, bool isotropic, d
                              (dx * std::cos(g.orientation) + dy * std::sin(g.orientation)));
 }
 
+AdvectionStream::AdvectionStream(int frames, int width, int height, PatternTile tile,
+                                 std::vector<patterns::GaborParams> layers, bool isotropic,
+                                 AdvectionSettings settings, MotionSource motion)
+    : frames_(frames),
+      width_(width),
+      height_(height),
+      tile_(std::move(tile)),
+      layers_(std::move(layers)),
+      isotropic_(isotropic),
+      settings_(settings),
+      motion_(std::move(motion)) {
+  settings_.period = std::max(1, settings_.period);
+}
+
+int AdvectionStream::cycle_start(int f) const {
+  if (frames_ <= 1) return 0;
+  const int period = settings_.period;
+  // The last frame closes the last cycle [s0, frames − 1]; every other frame f starts or lies
+  // inside [⌊f/P⌋P, ⌊f/P⌋P + P).
+  return std::min(f / period * period, (frames_ - 2) / period * period);
+}
+
+const std::vector<float>& AdvectionStream::frame(int f) {
+  if (f < 0 || f >= frames_) throw std::out_of_range("advection: no such frame");
+  const int s0 = cycle_start(f);
+  if (s0 != start_) compute_cycle(s0);
+  return cycle_[static_cast<std::size_t>(f - s0)];
+}
+
+void AdvectionStream::compute_cycle(int s0) {
+  const int w = width_, h = height_, frames = frames_;
+  const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  const auto L = layers_.size();
+  const auto& settings = settings_;
+  const auto& layers = layers_;
+  const bool isotropic = isotropic_;
+  const auto& motion = motion_;
+  start_ = s0;
+  Coordinates identity;
+  identity.reset(w, h);
+  auto sample = [&](const Coordinates& c, std::size_t k, std::size_t l) {
+    return tile_.sample(c.x[k], c.y[k], static_cast<int>(l));
+  };
+  if (frames == 1) {
+    cycle_.assign(1, std::vector<float>(n * L));
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t l = 0; l < L; ++l) cycle_[0][k * L + l] = sample(identity, k, l);
+    peak_bytes_ = std::max(peak_bytes_, n * L * sizeof(float));
+    return;
+  }
+  const int period = settings.period;
+  const int s1 = std::min(s0 + period, frames - 1);
+  const int last = s1 == frames - 1 ? s1 : s1 - 1;  // s1 starts the next cycle
+  cycle_.assign(static_cast<std::size_t>(last - s0 + 1), {});
+  // Forward sweep: the coordinates of every frame of the cycle.
+  std::vector<Coordinates> forward(static_cast<std::size_t>(s1 - s0 + 1));
+  forward[0] = identity;
+  GBufferImages previous = motion(s0);
+  for (int t = s0 + 1; t <= s1; ++t) {
+    GBufferImages current = motion(t);
+    advect(forward[static_cast<std::size_t>(t - s0 - 1)], current, current.motion_prev,
+           previous.object_id, forward[static_cast<std::size_t>(t - s0)]);
+    previous = std::move(current);
+  }
+  // Backward sweep, blending as it goes.
+  Coordinates backward = identity, next_backward;
+  GBufferImages later = std::move(previous);  // frame s1
+  for (int t = s1; t >= s0; --t) {
+    GBufferImages current = t == s1 ? later : motion(t);
+    if (t < s1) {
+      advect(backward, current, current.motion_next, later.object_id, next_backward);
+      std::swap(backward, next_backward);
+    }
+    if (t <= last) {
+      const auto& f = forward[static_cast<std::size_t>(t - s0)];
+      const double a = static_cast<double>(t - s0) / (s1 - s0);
+      auto& frame = cycle_[static_cast<std::size_t>(t - s0)];
+      frame.resize(n * L);
+      for (std::size_t k = 0; k < n; ++k) {
+        double wf = (1 - a) * f.valid[k], wb = a * backward.valid[k];
+        if (settings.distortion_weight > 0) {
+          const int i = static_cast<int>(k % static_cast<std::size_t>(w));
+          const int j = static_cast<int>(k / static_cast<std::size_t>(w));
+          wf /= 1 + settings.distortion_weight * distortion(f, w, h, i, j);
+          wb /= 1 + settings.distortion_weight * distortion(backward, w, h, i, j);
+        }
+        if (wf + wb <= 0) wf = 1;  // neither layer valid: the restarted forward layer
+        for (std::size_t l = 0; l < L; ++l) {
+          const double rho = wf > 0 && wb > 0 ? pattern_autocorrelation(layers[l], isotropic,
+                                                                        f.x[k] - backward.x[k],
+                                                                        f.y[k] - backward.y[k])
+                                              : 0.0;
+          const double norm = std::sqrt(std::max(1e-12, wf * wf + wb * wb + 2 * wf * wb * rho));
+          const double value = (wf > 0 ? wf * sample(f, k, l) : 0.0) +
+                               (wb > 0 ? wb * sample(backward, k, l) : 0.0);
+          frame[k * L + l] = static_cast<float>(value / norm);
+        }
+      }
+    }
+    later = std::move(current);
+  }
+  // What the cycle held at its peak: the forward coordinates (x, y in double and a validity
+  // byte per pixel per frame), the two backward layers and the cycle's output.
+  const std::size_t coordinates = n * (2 * sizeof(double) + 1);
+  peak_bytes_ = std::max(peak_bytes_, (forward.size() + 3) * coordinates +
+                                          cycle_.size() * n * L * sizeof(float));
+}
+
 std::vector<std::vector<float>> advect_sequence(int frames, int w, int h, const PatternTile& tile,
                                                 const std::vector<patterns::GaborParams>& layers,
                                                 bool isotropic, const AdvectionSettings& settings,
                                                 const MotionSource& motion) {
-  const auto n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  const auto L = layers.size();
-  std::vector<std::vector<float>> out(static_cast<std::size_t>(frames));
-  Coordinates identity;
-  identity.reset(w, h);
-  auto sample = [&](const Coordinates& c, std::size_t k, std::size_t l) {
-    return tile.sample(c.x[k], c.y[k], static_cast<int>(l));
-  };
-  if (frames == 1) {
-    out[0].resize(n * L);
-    for (std::size_t k = 0; k < n; ++k)
-      for (std::size_t l = 0; l < L; ++l) out[0][k * L + l] = sample(identity, k, l);
-    return out;
-  }
-  const int period = std::max(1, settings.period);
-  for (int s0 = 0; s0 < frames - 1; s0 += period) {
-    const int s1 = std::min(s0 + period, frames - 1);
-    // Forward sweep: the coordinates of every frame of the cycle.
-    std::vector<Coordinates> forward(static_cast<std::size_t>(s1 - s0 + 1));
-    forward[0] = identity;
-    GBufferImages previous = motion(s0);
-    for (int t = s0 + 1; t <= s1; ++t) {
-      GBufferImages current = motion(t);
-      advect(forward[static_cast<std::size_t>(t - s0 - 1)], current, current.motion_prev,
-             previous.object_id, forward[static_cast<std::size_t>(t - s0)]);
-      previous = std::move(current);
-    }
-    // Backward sweep, blending as it goes.
-    Coordinates backward = identity, next_backward;
-    GBufferImages later = std::move(previous);        // frame s1
-    const int last = s1 == frames - 1 ? s1 : s1 - 1;  // s1 starts the next cycle
-    for (int t = s1; t >= s0; --t) {
-      GBufferImages current = t == s1 ? later : motion(t);
-      if (t < s1) {
-        advect(backward, current, current.motion_next, later.object_id, next_backward);
-        std::swap(backward, next_backward);
-      }
-      if (t <= last) {
-        const auto& f = forward[static_cast<std::size_t>(t - s0)];
-        const double a = static_cast<double>(t - s0) / (s1 - s0);
-        auto& frame = out[static_cast<std::size_t>(t)];
-        frame.resize(n * L);
-        for (std::size_t k = 0; k < n; ++k) {
-          double wf = (1 - a) * f.valid[k], wb = a * backward.valid[k];
-          if (settings.distortion_weight > 0) {
-            const int i = static_cast<int>(k % static_cast<std::size_t>(w));
-            const int j = static_cast<int>(k / static_cast<std::size_t>(w));
-            wf /= 1 + settings.distortion_weight * distortion(f, w, h, i, j);
-            wb /= 1 + settings.distortion_weight * distortion(backward, w, h, i, j);
-          }
-          if (wf + wb <= 0) wf = 1;  // neither layer valid: the restarted forward layer
-          for (std::size_t l = 0; l < L; ++l) {
-            const double rho = wf > 0 && wb > 0 ? pattern_autocorrelation(layers[l], isotropic,
-                                                                          f.x[k] - backward.x[k],
-                                                                          f.y[k] - backward.y[k])
-                                                : 0.0;
-            const double norm = std::sqrt(std::max(1e-12, wf * wf + wb * wb + 2 * wf * wb * rho));
-            const double value = (wf > 0 ? wf * sample(f, k, l) : 0.0) +
-                                 (wb > 0 ? wb * sample(backward, k, l) : 0.0);
-            frame[k * L + l] = static_cast<float>(value / norm);
-          }
-        }
-      }
-      later = std::move(current);
-    }
-  }
+  AdvectionStream stream(frames, w, h, tile, layers, isotropic, settings, motion);
+  std::vector<std::vector<float>> out;
+  for (int f = 0; f < frames; ++f) out.push_back(stream.frame(f));
   return out;
 }
 

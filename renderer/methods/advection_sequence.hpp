@@ -40,6 +40,36 @@ struct AdvectionSettings {
 // Motion buffers (motion_prev, motion_next, object_id) of a frame, rows top first.
 using MotionSource = std::function<GBufferImages(int frame)>;
 
+// The advected pattern, streamed: frame(f) computes the regeneration cycle that holds f (its
+// forward sweep, then its backward sweep with the blend) the first time one of its frames is
+// asked for, and keeps only that cycle. Memory is O(period), not O(frames); frames asked in
+// order cost one pass over the sequence, as before.
+class AdvectionStream {
+ public:
+  AdvectionStream(int frames, int width, int height, PatternTile tile,
+                  std::vector<patterns::GaborParams> layers, bool isotropic,
+                  AdvectionSettings settings, MotionSource motion);
+  // Layers per pixel, rows top first; valid until the next call.
+  const std::vector<float>& frame(int f);
+  int frames() const { return frames_; }
+  // The most memory one cycle held (bytes), for the record.
+  std::size_t peak_bytes() const { return peak_bytes_; }
+
+ private:
+  int cycle_start(int f) const;
+  void compute_cycle(int s0);
+
+  int frames_, width_, height_;
+  PatternTile tile_;
+  std::vector<patterns::GaborParams> layers_;
+  bool isotropic_;
+  AdvectionSettings settings_;
+  MotionSource motion_;
+  int start_ = -1;
+  std::vector<std::vector<float>> cycle_;
+  std::size_t peak_bytes_ = 0;
+};
+
 // The advected pattern of every frame: frames × (layers per pixel), rows top first.
 std::vector<std::vector<float>> advect_sequence(int frames, int width, int height,
                                                 const PatternTile& tile,

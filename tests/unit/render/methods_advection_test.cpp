@@ -1,6 +1,8 @@
 // Bidirectional advection on synthetic motion buffers: zero motion is the identity, a rigid
 // translation is followed, and the pattern's standard deviation holds across regenerations.
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 #include <gtest/gtest.h>
 
@@ -146,6 +148,69 @@ TEST(Advection, DistortionWeightingLeavesRigidMotionAlone) {
   const auto b = advect_sequence(11, W, H, f.tile, f.layers, false, off, translation(1.5, 0.5));
   for (std::size_t t = 0; t < a.size(); ++t)
     for (std::size_t k = 0; k < a[t].size(); ++k) ASSERT_NEAR(a[t][k], b[t][k], 1e-4);
+}
+
+// A zoom about the image centre (s per frame) with a disoccluded strip: distortion, restarts
+// and both layers' validity all take part.
+MotionSource zoom(double s) {
+  return [=](int) {
+    GBufferImages g;
+    g.width = W;
+    g.height = H;
+    const auto n = static_cast<std::size_t>(W * H);
+    g.object_id.assign(n, 1);
+    g.motion_prev.resize(3 * n);
+    g.motion_next.resize(3 * n);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const auto i = g.index(x, y);
+        const double dx = x + 0.5 - W / 2.0, dy = y + 0.5 - H / 2.0;
+        g.motion_prev[3 * i] = static_cast<float>(dx / s - dx);
+        g.motion_prev[3 * i + 1] = static_cast<float>(dy / s - dy);
+        g.motion_prev[3 * i + 2] = x < 6 ? 0.0f : 1.0f;
+        g.motion_next[3 * i] = static_cast<float>(dx * s - dx);
+        g.motion_next[3 * i + 1] = static_cast<float>(dy * s - dy);
+        g.motion_next[3 * i + 2] = 1.0f;
+      }
+    return g;
+  };
+}
+
+// FNV-1a of the bytes of every frame.
+std::uint64_t hash_frames(const std::vector<std::vector<float>>& frames) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& f : frames)
+    for (float v : f) {
+      unsigned char bytes[sizeof v];
+      std::memcpy(bytes, &v, sizeof v);
+      for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+    }
+  return h;
+}
+
+TEST(Advection, StreamingIsBitIdenticalToTheWholeSequencePass) {
+  Fixture f;
+  f.tile = {f.spec.tile, pattern_tile(f.spec, 2, false, 5)};
+  f.layers = {f.spec.layer(0, false), f.spec.layer(1, false)};
+  const auto frames = advect_sequence(30, W, H, f.tile, f.layers, false, {8, 1.0}, zoom(1.01));
+  // The hash of session 1's implementation, which kept the whole sequence: the cycle-by-cycle
+  // stream gives the same bits.
+  EXPECT_EQ(hash_frames(frames), 0x1ba1911e4589887cull);
+  // Frames asked out of order (cycles recomputed on demand) are the same bits too.
+  AdvectionStream stream(30, W, H, f.tile, f.layers, false, {8, 1.0}, zoom(1.01));
+  for (int t : {29, 3, 17, 16, 0, 24, 23, 29}) {
+    const auto& frame = stream.frame(t);
+    ASSERT_EQ(frame.size(), frames[static_cast<std::size_t>(t)].size());
+    EXPECT_EQ(std::memcmp(frame.data(), frames[static_cast<std::size_t>(t)].data(),
+                          frame.size() * sizeof(float)),
+              0)
+        << "frame " << t;
+  }
+  // Memory: one cycle (8 frames + its closing frame) of coordinates and output, not 30 frames.
+  const std::size_t pixels = W * H, per_frame = pixels * (2 * sizeof(double) + 1);
+  EXPECT_LE(stream.peak_bytes(), (9 + 3) * per_frame + 8 * pixels * 2 * sizeof(float));
+  std::printf("advection stream peak %zu bytes for 30 frames of %dx%d (whole output: %zu)\n",
+              stream.peak_bytes(), W, H, 30 * pixels * 2 * sizeof(float));
 }
 
 TEST(Advection, AutocorrelationIsOneAtZeroAndDecays) {
