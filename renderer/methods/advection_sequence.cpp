@@ -207,8 +207,8 @@ void AdvectionStream::compute_cycle(int s0) {
                                                                         f.y[k] - backward.y[k])
                                               : 0.0;
           const double norm = std::sqrt(std::max(1e-12, wf * wf + wb * wb + 2 * wf * wb * rho));
-          const double value = (wf > 0 ? wf * sample(f, k, l) : 0.0) +
-                               (wb > 0 ? wb * sample(backward, k, l) : 0.0);
+          const double value =
+              (wf > 0 ? wf * sample(f, k, l) : 0.0) + (wb > 0 ? wb * sample(backward, k, l) : 0.0);
           frame[k * L + l] = static_cast<float>(value / norm);
         }
       }
@@ -218,8 +218,8 @@ void AdvectionStream::compute_cycle(int s0) {
   // What the cycle held at its peak: the forward coordinates (x, y in double and a validity
   // byte per pixel per frame), the two backward layers and the cycle's output.
   const std::size_t coordinates = n * (2 * sizeof(double) + 1);
-  peak_bytes_ = std::max(peak_bytes_, (forward.size() + 3) * coordinates +
-                                          cycle_.size() * n * L * sizeof(float));
+  peak_bytes_ = std::max(
+      peak_bytes_, (forward.size() + 3) * coordinates + cycle_.size() * n * L * sizeof(float));
 }
 
 std::vector<std::vector<float>> advect_sequence(int frames, int w, int h, const PatternTile& tile,

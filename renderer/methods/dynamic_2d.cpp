@@ -131,9 +131,9 @@ class Dynamic2D final : public PatternMethod {
                                      (c.y() / c.w() * 0.5 + 0.5) * scene.height);
       points.push_back(centroid);
       const bool front = !behind && area > 0;  // front-facing (CCW), in front of the camera
-      const bool seen = front && (!v || visible(*v, centroid, c.w(),
-                                                static_cast<std::uint32_t>(object + 1),
-                                                static_cast<std::uint32_t>(tri)));
+      const bool seen =
+          front && (!v || visible(*v, centroid, c.w(), static_cast<std::uint32_t>(object + 1),
+                                  static_cast<std::uint32_t>(tri)));
       weights.push_back(seen ? area : 0.0);
     }
   }

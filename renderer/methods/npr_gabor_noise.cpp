@@ -162,7 +162,9 @@ std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
   if (s.frequency_gain != 0 && gb.diffuse.size() != gb.object_id.size())
     throw std::invalid_argument("NPR Gabor: frequency from shading needs the diffuse buffer");
   // ∫g² ∝ 1 + cos 2φ e^(−2πF²/a²): the kernel energy at F relative to F0's.
-  auto energy = [&](double f) { return 1.0 + std::cos(2 * g.phase) * std::exp(-2 * pi * f * f / a2); };
+  auto energy = [&](double f) {
+    return 1.0 + std::cos(2 * g.phase) * std::exp(-2 * pi * f * f / a2);
+  };
   for (const auto& p : points) {
     const int px = static_cast<int>(std::floor(p.x)), py = static_cast<int>(std::floor(p.y));
     if (px < 0 || py < 0 || px >= w || py >= h) continue;

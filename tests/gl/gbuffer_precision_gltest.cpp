@@ -12,8 +12,8 @@
 namespace percept::render::methods_test {
 namespace {
 
-const BufferSet kAll = {Buffer::depth,       Buffer::object_id,       Buffer::triangle_id,
-                        Buffer::diffuse,     Buffer::object_position, Buffer::motion_next,
+const BufferSet kAll = {Buffer::depth,      Buffer::object_id,       Buffer::triangle_id,
+                        Buffer::diffuse,    Buffer::object_position, Buffer::motion_next,
                         Buffer::motion_prev};
 
 // A 3×3 plane (scaled by `scale`, mesh in units of 1) 2·scale in front of a camera that pans
@@ -55,8 +55,10 @@ Difference compare(const GBufferImages& a, const GBufferImages& b, double scale)
       d.position = std::max(
           d.position, static_cast<double>(std::abs(a.object_position[k] - b.object_position[k])));
       if (c < 2) {
-        d.motion = std::max(d.motion, static_cast<double>(std::abs(a.motion_next[k] - b.motion_next[k])));
-        d.motion = std::max(d.motion, static_cast<double>(std::abs(a.motion_prev[k] - b.motion_prev[k])));
+        d.motion =
+            std::max(d.motion, static_cast<double>(std::abs(a.motion_next[k] - b.motion_next[k])));
+        d.motion =
+            std::max(d.motion, static_cast<double>(std::abs(a.motion_prev[k] - b.motion_prev[k])));
       } else {
         d.masks += a.motion_next[k] != b.motion_next[k] || a.motion_prev[k] != b.motion_prev[k];
       }

@@ -47,8 +47,7 @@ inline double warp_rms(const Frame& a, const Frame& b, int margin = 2, std::uint
     for (int x = margin; x < w - margin; ++x) {
       const auto i = a.gbuffer.index(x, y);
       const auto id = a.gbuffer.object_id[i];
-      if (id == 0 || (only != 0 && id != only) || a.gbuffer.motion_next[3 * i + 2] < 0.5f)
-        continue;
+      if (id == 0 || (only != 0 && id != only) || a.gbuffer.motion_next[3 * i + 2] < 0.5f) continue;
       const double fx = x + a.gbuffer.motion_next[3 * i], fy = y + a.gbuffer.motion_next[3 * i + 1];
       const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
       if (x0 < margin || y0 < margin || x0 + 1 >= w - margin || y0 + 1 >= h - margin) continue;

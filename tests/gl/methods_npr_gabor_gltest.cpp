@@ -328,8 +328,9 @@ TEST(NprGabor, BlurredDepthFadesKernelsInsteadOfPopping) {
   const double hard = largest_jump(s);
   s.depth_blur = 4;
   const double fuzzy = largest_jump(s);
-  std::printf("largest frame-to-frame jump under a sliding occluder: hard %.3f, blurred depth %.3f\n",
-              hard, fuzzy);
+  std::printf(
+      "largest frame-to-frame jump under a sliding occluder: hard %.3f, blurred depth %.3f\n", hard,
+      fuzzy);
   EXPECT_LT(fuzzy, 0.5 * hard);
   // Away from depth edges the blurred test keeps every kernel: a lone plane is unchanged.
   const Scene scene = lit_plane(0, 1.0);

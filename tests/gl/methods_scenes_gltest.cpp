@@ -192,7 +192,8 @@ DstStatistics dst_statistics(const nlohmann::json& extra, int seeds) {
   std::vector<double> per_seed;
   DstStatistics d;
   for (int seed = 1; seed <= seeds; ++seed) {
-    Scene scene = scene_from(R"({"name": "dst", "resolution": [256, 192], "lighting": {"enabled": false},
+    Scene scene =
+        scene_from(R"({"name": "dst", "resolution": [256, 192], "lighting": {"enabled": false},
       "camera": {"eye": [0, 0, 1], "target": [0, 0, 0], "fov": 35, "near": 0.1, "far": 10},
       "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [3, 3]}, "rotate": [90, 0, 0]}],
       "output": {"png_bits": 16}})");
@@ -208,7 +209,8 @@ DstStatistics dst_statistics(const nlohmann::json& extra, int seeds) {
     for (double v : n) sum += v * v;
     for (int y = 96 - 12; y < 96 + 12; ++y)
       for (int x = 128 - 12; x < 128 + 12; ++x)
-        origin += n[static_cast<std::size_t>(y * 256 + x)] * n[static_cast<std::size_t>(y * 256 + x)];
+        origin +=
+            n[static_cast<std::size_t>(y * 256 + x)] * n[static_cast<std::size_t>(y * 256 + x)];
     per_seed.push_back(sum / static_cast<double>(n.size()));
     d.origin_power += origin / (24 * 24) / seeds;
     d.centroid += spectrum(n, 256, 192, 128).centroid / seeds;
@@ -229,11 +231,12 @@ TEST(SolidTexture, ProceduralModeMatchesTheRasterStatistics) {
   constexpr int kSeeds = 12;
   const auto raster = dst_statistics({{"resolution", 64}}, kSeeds);
   const auto procedural = dst_statistics({{"mode", "procedural"}}, kSeeds);
-  std::printf("DST E[n^2] over %d seeds: raster %.4f +- %.4f (origin %.4f), procedural %.4f +- "
-              "%.4f (origin %.4f), expected %.4f; centroid raster %.4f procedural %.4f\n",
-              kSeeds, raster.power, raster.power_standard_error, raster.origin_power,
-              procedural.power, procedural.power_standard_error, procedural.origin_power,
-              expected, raster.centroid, procedural.centroid);
+  std::printf(
+      "DST E[n^2] over %d seeds: raster %.4f +- %.4f (origin %.4f), procedural %.4f +- "
+      "%.4f (origin %.4f), expected %.4f; centroid raster %.4f procedural %.4f\n",
+      kSeeds, raster.power, raster.power_standard_error, raster.origin_power, procedural.power,
+      procedural.power_standard_error, procedural.origin_power, expected, raster.centroid,
+      procedural.centroid);
   // The 12-seed means carry ~5 % standard error (fixed seeds: deterministic).
   EXPECT_NEAR(procedural.power, expected, 0.1 * expected);
   // Trilinear interpolation costs the raster variance: the mean squared transfer of linear

@@ -55,8 +55,8 @@ Color overlay(Color init, Color over, double factor) {
   return mul(init * factor, one_minus(mul(one_minus(init), one_minus(over))));
 }
 Color overlayAlpha(Color back, Color init, Color over, double factor, double alpha) {
-  return add(back * (1 - alpha),
-             mul(init * (alpha * factor), one_minus(mul(one_minus(init * alpha), one_minus(over)))));
+  return add(back * (1 - alpha), mul(init * (alpha * factor),
+                                     one_minus(mul(one_minus(init * alpha), one_minus(over)))));
 }
 
 // The x-toon map of `style` at (p, d): its 256×64 texels hold thr(p_i, σ, μ + range (0.5 − d_j))
@@ -191,8 +191,8 @@ double largest_error(const StyleSpec& style) {
     for (int x = 0; x < kW; ++x) {
       const Color expected = twin(style, input(x, y));
       for (std::size_t k = 0; k < 3; ++k)
-        largest = std::max(largest, std::abs(out[static_cast<std::size_t>(4 * (y * kW + x)) + k] -
-                                             expected[k]));
+        largest = std::max(
+            largest, std::abs(out[static_cast<std::size_t>(4 * (y * kW + x)) + k] - expected[k]));
     }
   return largest;
 }
