@@ -1,7 +1,8 @@
 // Frame time of each stylization method against the plain Gouraud render of the same frames in
-// the same run, at 640×480 and 1280×720, on the pitcher rotation (the shipped animated scene;
-// there is no indoor scene yet). Counter "ratio" = method time / plain time. Advection's offline
-// pass over the sequence is excluded (its per-frame cost is the upload and the style).
+// the same run, at 640×480 and 1280×720, on the indoor scene (stimuli_configs/indoor.json: the
+// complex stimuli, colour cross-hatching). Counter "ratio" = method time / plain time.
+// Advection's offline pass over its first regeneration cycle runs in the warm-up and is
+// excluded (its per-frame cost inside a cycle is the upload and the style).
 // Run: build/release/bench/render/methods_bench [--benchmark_filter=...]
 #include <chrono>
 #include <string>
@@ -24,14 +25,14 @@ Context& context() {
 
 void method_frame(benchmark::State& state, const std::string& method, int width, int height) {
   context();
-  Scene scene =
-      load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/pitcher_rotation.json");
+  Scene scene = load_scene(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs/indoor.json");
   scene.width = width;
   scene.height = height;
   scene.duration = method == "advection" ? 0.4 : scene.duration;  // keep the offline pass short
   scene.loop = false;
-  scene.methods = {{"plain", nlohmann::json::object(), "/methods/0"},
-                   {method, {{"style", "xtoon"}}, "/methods/1"}};
+  scene.methods = {
+      {"plain", nlohmann::json::object(), "/methods/0"},
+      {method, {{"style", {{"name", "cross_hatching"}, {"color", true}}}}, "/methods/1"}};
   FrameRenderer renderer(scene);
   renderer.render(0);  // warm-up: shader compilation (llvmpipe JIT) and first-use allocations
   FrameRenderer::finish_gl();

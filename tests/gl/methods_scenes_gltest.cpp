@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "methods/pattern_spec.hpp"
 #include "methods_gl_support.hpp"
 #include "percept/core/errors.hpp"
 #include "styles/style.hpp"
@@ -225,9 +226,12 @@ DstStatistics dst_statistics(const nlohmann::json& extra, int seeds) {
 TEST(SolidTexture, ProceduralModeMatchesTheRasterStatistics) {
   gl_context();
   // Expected E[n²]: Σα² = 1/4 + 1/9 + 1/36 for independent unit-variance octaves, times the
-  // energy the truncated kernel keeps, P(χ²₃ ≤ −4 ln t) = 0.99256 at t = 5 % (the procedural
-  // noise is normalised by the untruncated variance λ/6 (2a²)^(−3/2) (1 + e^(−2πF0²/a²))).
-  const double expected = (0.25 + 1.0 / 9 + 1.0 / 36) * 0.99256;
+  // energy the truncated kernel keeps, P(χ²₃ ≤ x) = erf(√(x/2)) − √(2x/π) e^(−x/2) at
+  // x = −4 ln t (0.99256 at the default t = 5 %; the procedural noise is normalised by the
+  // untruncated variance λ/6 (2a²)^(−3/2) (1 + e^(−2πF0²/a²))).
+  const double x = -4 * std::log(PatternSpec().gabor.truncation);
+  const double kept = std::erf(std::sqrt(x / 2)) - std::sqrt(2 * x / M_PI) * std::exp(-x / 2);
+  const double expected = (0.25 + 1.0 / 9 + 1.0 / 36) * kept;
   constexpr int kSeeds = 12;
   const auto raster = dst_statistics({{"resolution", 64}}, kSeeds);
   const auto procedural = dst_statistics({{"mode", "procedural"}}, kSeeds);
