@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <stdexcept>
 
@@ -165,6 +166,8 @@ std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
   auto energy = [&](double f) {
     return 1.0 + std::cos(2 * g.phase) * std::exp(-2 * pi * f * f / a2);
   };
+  std::vector<std::complex<double>> columns;
+  std::vector<double> column_dx2;
   for (const auto& p : points) {
     const int px = static_cast<int>(std::floor(p.x)), py = static_cast<int>(std::floor(p.y));
     if (px < 0 || py < 0 || px >= w || py >= h) continue;
@@ -194,20 +197,33 @@ std::vector<double> npr_gabor_render(const std::vector<SurfacePoint>& points,
       y0 = std::max(0, static_cast<int>(std::floor(p.y - radius)));
       y1 = std::min(h - 1, static_cast<int>(std::ceil(p.y + radius)));
     }
+    // The kernel is separable as the real part of a product of complex factors,
+    // e^(−πa²dx²) e^(i kx dx) · w e^(iφ) e^(−πa²dy²) e^(i ky dy): one exp and one polar per
+    // column and per row instead of one exp and one cos per pixel.
+    const double kx = 2 * pi * frequency * p.cos_omega, ky = 2 * pi * frequency * p.sin_omega;
+    columns.resize(static_cast<std::size_t>(x1 - x0 + 1));
+    column_dx2.resize(columns.size());
+    for (int x = x0; x <= x1; ++x) {
+      const double dx = x + 0.5 - p.x;
+      const auto c = static_cast<std::size_t>(x - x0);
+      column_dx2[c] = dx * dx;
+      columns[c] = std::exp(-pi * a2 * dx * dx) * std::polar(1.0, kx * dx);
+    }
+    const std::complex<double> amplitude = std::polar(weight, g.phase);
     for (int y = y0; y <= y1; ++y) {
       const double dy = y + 0.5 - p.y;
+      const std::complex<double> row =
+          amplitude * std::exp(-pi * a2 * dy * dy) * std::polar(1.0, ky * dy);
       for (int x = x0; x <= x1; ++x) {
-        const double dx = x + 0.5 - p.x;
-        const double r2 = dx * dx + dy * dy;
-        if (!s.reference && r2 >= radius * radius) continue;
+        const auto c = static_cast<std::size_t>(x - x0);
+        if (!s.reference && column_dx2[c] + dy * dy >= radius * radius) continue;
         const auto i = gb.index(x, y);
         if (gb.object_id[i] == 0) continue;
         if (s.object_test && gb.object_id[i] != p.object) continue;
         if (s.triangle_test && (gb.object_id[i] != p.object || gb.triangle_id[i] != p.triangle))
           continue;
         if (s.depth_test && std::abs(gb.depth[i] - p.depth) > s.depth_tolerance * p.depth) continue;
-        out[i] += weight * std::exp(-pi * a2 * r2) *
-                  std::cos(2 * pi * frequency * (dx * p.cos_omega + dy * p.sin_omega) + g.phase);
+        out[i] += columns[c].real() * row.real() - columns[c].imag() * row.imag();
       }
     }
   }

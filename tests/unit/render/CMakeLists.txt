@@ -11,6 +11,7 @@ percept_add_test(render_scene_unit_test LABELS unit
 target_include_directories(render_scene_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer)
 percept_add_test(render_methods_test LABELS unit
   SOURCES methods_blend_test.cpp methods_similarity_test.cpp methods_advection_test.cpp
+    methods_npr_splat_test.cpp
   LIBS percept_render)
 target_include_directories(render_methods_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer
   ${PROJECT_SOURCE_DIR}/renderer/include)
