@@ -28,3 +28,4 @@ target_link_libraries(percept_metrics
   PUBLIC percept_core
   PRIVATE percept_warnings OpenImageIO::OpenImageIO opencv_core Eigen3::Eigen
   Threads::Threads)
+add_subdirectory(temporal)

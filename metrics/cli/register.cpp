@@ -4,6 +4,7 @@
 #include "commands_internal.hpp"
 #include "percept/core/cli.hpp"
 #include "percept/metrics/commands.hpp"
+#include "../temporal/temporal_command.hpp"
 
 namespace percept::metrics {
 
@@ -27,7 +28,7 @@ void register_commands(CLI::App& app) {
   cli::add_unbuilt_verb(*metric, "vsnr", "visual signal-to-noise ratio (Chandler & Hemami 2007)",
                         4);
   cli_detail::add_batch(*metric);
-  cli::add_unbuilt_verb(*metric, "temporal", "temporal coherence of a frame sequence", 10);
+  temporal::add_command(*metric);
 }
 
 }  // namespace percept::metrics
