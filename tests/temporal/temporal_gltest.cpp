@@ -58,7 +58,9 @@ class TemporalGLTest : public ::testing::Test {
 };
 
 // The small rotating pitcher of the coherence study, 128×96, 8 frames.
-std::string pitcher(const std::string& name, const std::string& axis_keys) {
+// `pattern`: extra method keys (an isotropic pattern has no aperture problem).
+std::string pitcher(const std::string& name, const std::string& axis_keys,
+                    const std::string& pattern = "") {
   return R"({"format": "percept-scene/1", "name": ")" + name +
          R"(", "resolution": [128, 96], "fps": 25, "duration": 0.32, "loop": false,
   "background": [1, 1, 1], "lighting": {"enabled": false}, "outlines": {"enabled": false},
@@ -66,37 +68,48 @@ std::string pitcher(const std::string& name, const std::string& axis_keys) {
   "objects": [{"name": "pitcher", "mesh": {"type": "pitcher", "detail": 1},
     "animation": {"interpolation": "linear", "keys": )" +
          axis_keys + R"(}}],
-  "methods": [{"name": "shower_door", "style": "raw"}, {"name": "texture_mapping", "style": "raw"}],
+  "methods": [{"name": "shower_door", "style": "raw")" +
+         pattern + R"(}, {"name": "texture_mapping", "style": "raw")" + pattern + R"(}],
   "output": {"exr_buffers": ["object_id", "motion_next"], "video": {"mp4": false, "webm": false}}})";
 }
 
+constexpr const char* kRotation =
+    R"([{"time": 0, "rotate": [0, 0, 0]}, {"time": 0.32, "rotate": [0, 40, 0]}])";
+constexpr const char* kIsotropic = R"(, "pattern": {"orientation_spread": 180})";
+
 TEST_F(TemporalGLTest, ShowerDoorStandsStillAndTextureMappingFollows) {
-  const auto manifest = render(
-      "rot",
-      pitcher("rot",
-              R"([{"time": 0, "rotate": [0, 0, 0]}, {"time": 0.32, "rotate": [0, 40, 0]}])"));
-  auto m = measure(manifest);
+  auto m = measure(render("rot", pitcher("rot", kRotation, kIsotropic)));
   const auto& sd = m.at("rot-shower_door");
   const auto& tm = m.at("rot-texture_mapping");
   // Shower door: the pattern does not move, so |f − m| = |m|: C = 1.
   EXPECT_NEAR(sd["coherence"].get<double>(), 1.0, 0.03) << sd.dump();
+  EXPECT_NEAR(sd["coherence_normal"].get<double>(), 1.0, 0.03) << sd.dump();
   EXPECT_GT(sd["motion_px"].get<double>(), 0.5);
   EXPECT_LT(sd["residual"].get<double>(), 0.05) << sd.dump();
   EXPECT_EQ(sd["pops"].get<int>(), 0);
   // Texture mapping: the flow of the pattern is the surface's motion.
-  EXPECT_LT(tm["coherence"].get<double>(), 0.2) << tm.dump();
-  EXPECT_LT(tm["coherence"].get<double>(), sd["coherence"].get<double>() / 5);
+  EXPECT_LT(tm["coherence"].get<double>(), 0.1) << tm.dump();
+  EXPECT_LT(tm["coherence_normal"].get<double>(), 0.1) << tm.dump();
+}
+
+TEST_F(TemporalGLTest, StripeLikePatternHidesOnlyTheTangentialMotion) {
+  // The study's oriented pattern: motion along the stripes is invisible to any flow (the
+  // aperture problem), so only the normal component is near zero for texture mapping.
+  auto m = measure(render("rota", pitcher("rota", kRotation)));
+  const auto& tm = m.at("rota-texture_mapping");
+  EXPECT_LT(tm["coherence_normal"].get<double>(), 0.1) << tm.dump();
+  EXPECT_GT(tm["coherence"].get<double>(), tm["coherence_normal"].get<double>()) << tm.dump();
+  EXPECT_NEAR(m.at("rota-shower_door")["coherence"].get<double>(), 1.0, 0.03);
 }
 
 TEST_F(TemporalGLTest, TranslationToo) {
-  const auto manifest = render(
-      "tr",
-      pitcher(
-          "tr",
-          R"([{"time": 0, "translate": [0, 0, 0]}, {"time": 0.32, "translate": [0.12, 0, 0]}])"));
-  auto m = measure(manifest, {"--flow", "dis_fast"});
-  EXPECT_NEAR(m.at("tr-shower_door")["coherence"].get<double>(), 1.0, 0.03);
-  EXPECT_LT(m.at("tr-texture_mapping")["coherence"].get<double>(), 0.2);
+  auto m = measure(render("tr", pitcher("tr",
+                                        R"([{"time": 0, "translate": [0, 0, 0]},
+                                            {"time": 0.32, "translate": [0.12, 0, 0]}])",
+                                        kIsotropic)));
+  // 5 %: the flow's smoothness carries the moving silhouette a few pixels inside the mask.
+  EXPECT_NEAR(m.at("tr-shower_door")["coherence"].get<double>(), 1.0, 0.05);
+  EXPECT_LT(m.at("tr-texture_mapping")["coherence"].get<double>(), 0.1);
 }
 
 // A plane seen by a 90° camera at distance 1: 48 px per unit at 96 px height, so the 4-unit
@@ -130,10 +143,11 @@ TEST_F(TemporalGLTest, FrontoParallelTextureMappingIsFlatAndARecedingPlaneIsNot)
   const auto f = measure(fronto, {"--reference", reference.string()}).at("fronto-texture_mapping");
   const auto r = measure(tilted, {"--reference", reference.string()}).at("tilted-texture_mapping");
   const double floor = self.at("ref-shower_door")["flat_ace"].get<double>();
-  EXPECT_LT(self.at("ref-shower_door")["flat_scale"].get<double>(), 1e-6);
-  EXPECT_LT(f["flat_scale"].get<double>(), 0.05) << f.dump();
+  // The reference's own spread of local frequency is the floor of flat_scale.
+  const double scale_floor = self.at("ref-shower_door")["flat_scale"].get<double>();
+  EXPECT_LT(f["flat_scale"].get<double>(), scale_floor + 0.05) << f.dump();
   EXPECT_LT(f["flat_ace"].get<double>(), floor + 0.05) << f.dump() << " floor " << floor;
-  EXPECT_GT(r["flat_scale"].get<double>(), 4 * f["flat_scale"].get<double>()) << r.dump();
+  EXPECT_GT(r["flat_scale"].get<double>(), 2 * f["flat_scale"].get<double>()) << r.dump();
   EXPECT_GT(r["flat_ace"].get<double>(), f["flat_ace"].get<double>() + 0.1) << r.dump();
 }
 

@@ -25,9 +25,9 @@ struct Sequence {
 };
 
 struct Options {
-  std::string flow = "dis_medium";  // see flow_algorithms()
-  int erode = 2;                    // px taken off the object masks (silhouette band)
-  double min_motion = 0.05;         // px: frames whose mean exact motion is lower: no coherence
+  std::string flow = "deepflow";  // see flow_algorithms() and bench/temporal/README.md
+  int erode = 2;                  // px taken off the object masks (silhouette band)
+  double min_motion = 0.05;       // px: frames whose mean exact motion is lower: no coherence
   // Popping (continuity): blocks of `block` px, energy threshold (in pattern variances), ratio
   // to the temporal median of the same block over ±pop_window frames.
   int block = 8;
