@@ -68,7 +68,9 @@ std::pair<double, int> local_ace(const cv::Mat& image, const cv::Mat& mask,
 }  // namespace
 
 LocalStats local_stats(const cv::Mat& image, const cv::Mat& mask, const Options& o) {
-  cv::Mat smooth = blur(image, o.sigma_d), gx, gy;
+  // Mirrored at the image border (zeros would fake an edge); the mask handles object edges.
+  cv::Mat smooth, gx, gy;
+  cv::GaussianBlur(image, smooth, cv::Size(0, 0), o.sigma_d, o.sigma_d, cv::BORDER_REFLECT);
   cv::Sobel(smooth, gx, CV_32F, 1, 0, 1, 0.5);  // central differences
   cv::Sobel(smooth, gy, CV_32F, 0, 1, 1, 0.5);
   // Gradients only where the derivative stencil stays on the object.
