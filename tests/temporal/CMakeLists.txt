@@ -5,3 +5,6 @@ percept_add_test(metrics_temporal_test LABELS unit
 percept_add_test(metrics_temporal_gl_test LABELS gl
   SOURCES temporal_gltest.cpp
   LIBS nlohmann_json::nlohmann_json)
+percept_add_test(metrics_temporal_cli_test LABELS integration
+  SOURCES temporal_cli_test.cpp
+  LIBS opencv_core opencv_imgcodecs nlohmann_json::nlohmann_json)
