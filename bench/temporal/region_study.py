@@ -120,6 +120,7 @@ def main():
                               "tau": tau, "p": pv, "n": n})
     (out / "region_study.md").write_text("\n".join(lines) + "\n")
     (out / "region_study.json").write_text(json.dumps(table, indent=1))
+    run([sys.executable, HERE / "tau_report.py", out])
     print("\n".join(lines))
 
 
