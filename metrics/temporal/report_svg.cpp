@@ -90,15 +90,17 @@ std::string report_html(const std::vector<StimulusMeasures>& all) {
        "<style>body{font-family:sans-serif;margin:2em}td,th{padding:2px 8px;text-align:right}"
        "th{background:#eee}</style></head><body>\n<h1>Temporal measures</h1>\n"
        "<p>Definitions: docs/temporal-metrics.md. Lower is better for every column.</p>\n"
-       "<table><tr><th>stimulus</th><th>group</th><th>coherence</th><th>EPE px</th>"
+       "<table><tr><th>stimulus</th><th>group</th><th>coherence</th><th>coherence ⊥</th><th>EPE "
+       "px</th>"
        "<th>motion px</th><th>residual σ</th><th>continuous σ</th><th>pops</th>"
        "<th>flat scale</th><th>flat orient °</th><th>flat aniso</th><th>local ACE</th></tr>\n";
   for (const auto& s : all)
     o << "<tr><td>" << escape(s.id) << "</td><td>" << escape(s.group) << "</td><td>"
-      << fmt(s.coherence) << "</td><td>" << fmt(s.epe_px) << "</td><td>" << fmt(s.motion_px)
-      << "</td><td>" << fmt(s.residual) << "</td><td>" << fmt(s.continuous) << "</td><td>" << s.pops
-      << "</td><td>" << fmt(s.flat_scale) << "</td><td>" << fmt(s.flat_orientation) << "</td><td>"
-      << fmt(s.flat_anisotropy) << "</td><td>" << fmt(s.flat_ace) << "</td></tr>\n";
+      << fmt(s.coherence) << "</td><td>" << fmt(s.coherence_normal) << "</td><td>" << fmt(s.epe_px)
+      << "</td><td>" << fmt(s.motion_px) << "</td><td>" << fmt(s.residual) << "</td><td>"
+      << fmt(s.continuous) << "</td><td>" << s.pops << "</td><td>" << fmt(s.flat_scale)
+      << "</td><td>" << fmt(s.flat_orientation) << "</td><td>" << fmt(s.flat_anisotropy)
+      << "</td><td>" << fmt(s.flat_ace) << "</td></tr>\n";
   o << "</table>\n";
   const std::pair<const char*, std::function<double(const FrameMeasures&)>> plots[] = {
       {"motion coherence: Σ|f − m| / Σ|m|", [](const FrameMeasures& f) { return f.coherence; }},
