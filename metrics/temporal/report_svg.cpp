@@ -104,6 +104,8 @@ std::string report_html(const std::vector<StimulusMeasures>& all) {
   o << "</table>\n";
   const std::pair<const char*, std::function<double(const FrameMeasures&)>> plots[] = {
       {"motion coherence: Σ|f − m| / Σ|m|", [](const FrameMeasures& f) { return f.coherence; }},
+      {"motion coherence, normal component: Σ|(f − m)·n| / Σ|m·n|",
+       [](const FrameMeasures& f) { return f.coherence_normal; }},
       {"residual after warping by the flow (pattern σ)",
        [](const FrameMeasures& f) { return f.residual; }},
       {"continuous change, pops left out (pattern σ)",
