@@ -154,8 +154,10 @@ void AdvectionStream::compute_cycle(int s0) {
   start_ = s0;
   Coordinates identity;
   identity.reset(w, h);
+  // Coordinates are image pixels (y down); the tile is read with y up, as the GPU methods read it
+  // through gl_FragCoord, so that all six show the same pattern (frame 0 equals shower door).
   auto sample = [&](const Coordinates& c, std::size_t k, std::size_t l) {
-    return tile_.sample(c.x[k], c.y[k], static_cast<int>(l));
+    return tile_.sample(c.x[k], h - c.y[k], static_cast<int>(l));
   };
   if (frames == 1) {
     cycle_.assign(1, std::vector<float>(n * L));
@@ -204,7 +206,7 @@ void AdvectionStream::compute_cycle(int s0) {
         for (std::size_t l = 0; l < L; ++l) {
           const double rho = wf > 0 && wb > 0 ? pattern_autocorrelation(layers[l], isotropic,
                                                                         f.x[k] - backward.x[k],
-                                                                        f.y[k] - backward.y[k])
+                                                                        backward.y[k] - f.y[k])
                                               : 0.0;
           const double norm = std::sqrt(std::max(1e-12, wf * wf + wb * wb + 2 * wf * wb * rho));
           const double value =

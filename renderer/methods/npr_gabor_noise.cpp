@@ -101,7 +101,9 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
         p.object = static_cast<std::uint32_t>(o + 1);
         p.triangle = tri;
         p.weight = t.weight * (k < lod.full ? 1.0 : lod.alpha);
-        double omega = t.omega;
+        // The pattern's orientation is counter-clockwise on screen (y up), as the GPU methods
+        // read the tile through gl_FragCoord; points live in image coordinates (y down).
+        double omega = -t.omega;
         if (settings.use_direction)
           if (const auto angle =
                   projected_angle(mvp, c, settings.direction, scene.width, scene.height))

@@ -52,6 +52,10 @@ MotionSource translation(double vx, double vy) {
   };
 }
 
+// The tile as advection reads it at image position (x, y): y down, the tile read y up like the
+// GPU methods' gl_FragCoord.
+float tile_at(const PatternTile& tile, double x, double y) { return tile.sample(x, H - y, 0); }
+
 double std_dev(const std::vector<float>& v) {
   double m = 0, s = 0;
   for (float x : v) m += x;
@@ -66,7 +70,7 @@ TEST(Advection, ZeroMotionIsTheIdentity) {
   for (const auto& frame : frames)
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x)
-        ASSERT_NEAR(frame[static_cast<std::size_t>(y * W + x)], f.tile.sample(x + 0.5, y + 0.5, 0),
+        ASSERT_NEAR(frame[static_cast<std::size_t>(y * W + x)], tile_at(f.tile, x + 0.5, y + 0.5),
                     1e-5);
 }
 
@@ -133,7 +137,7 @@ TEST(Advection, DisoccludedPixelsAreCoveredByTheBackwardLayer) {
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < 10; ++x) {
         const double expected =
-            f.tile.sample(x + 0.5 + (period - t) * vx, y + 0.5 + (period - t) * vy, 0);
+            tile_at(f.tile, x + 0.5 + (period - t) * vx, y + 0.5 + (period - t) * vy);
         ASSERT_NEAR(frames[static_cast<std::size_t>(t)][static_cast<std::size_t>(y * W + x)],
                     expected, 1e-4)
             << "frame " << t << " pixel " << x << "," << y;
@@ -193,9 +197,10 @@ TEST(Advection, StreamingIsBitIdenticalToTheWholeSequencePass) {
   f.tile = {f.spec.tile, pattern_tile(f.spec, 2, false, 5)};
   f.layers = {f.spec.layer(0, false), f.spec.layer(1, false)};
   const auto frames = advect_sequence(30, W, H, f.tile, f.layers, false, {8, 1.0}, zoom(1.01));
-  // The hash of session 1's implementation, which kept the whole sequence: the cycle-by-cycle
-  // stream gives the same bits.
-  EXPECT_EQ(hash_frames(frames), 0x1ba1911e4589887cull);
+  // Session 1's implementation, which kept the whole sequence, gave 0x1ba1911e4589887c and the
+  // cycle-by-cycle stream gave the same bits. Re-pinned when the tile came to be read y up (as
+  // the GPU methods read it), a deliberate change of the output: the value of that stream.
+  EXPECT_EQ(hash_frames(frames), 0x4af6923a09e9f2ecull);
   // Frames asked out of order (cycles recomputed on demand) are the same bits too.
   AdvectionStream stream(30, W, H, f.tile, f.layers, false, {8, 1.0}, zoom(1.01));
   for (int t : {29, 3, 17, 16, 0, 24, 23, 29}) {
