@@ -16,6 +16,8 @@ add_library(percept_metrics
   iqa/steerable_pyramid.cpp
   iqa/wsnr.cpp
   iqa/nqm.cpp
+  iqa/wavelet97.cpp
+  iqa/vsnr.cpp
   batch/manifest_pairs.cpp
   batch/run_batch.cpp
   cli/register.cpp

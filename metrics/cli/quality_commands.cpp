@@ -3,6 +3,7 @@
 #include "commands_internal.hpp"
 #include "percept/core/cli.hpp"
 #include "percept/metrics/image_io.hpp"
+#include "percept/metrics/iqa.hpp"
 #include "percept/metrics/registry.hpp"
 
 namespace percept::metrics::cli_detail {
@@ -12,6 +13,7 @@ void add_quality(CLI::App& metric) {
     if (spec.name == "ace" || !spec.subverb) continue;  // ace: ace_command.cpp
     struct Args {
       std::string ref, dist, variant = "wang2003";
+      VsnrParams vsnr;
     };
     auto args = std::make_shared<Args>();
     CLI::App* sub =
@@ -24,13 +26,26 @@ void add_quality(CLI::App& metric) {
                       "scale)")
           ->check(CLI::IsMember({"wang2003", "ssim_mscale_new"}))
           ->capture_default_str();
+    if (spec.name == "vsnr") {
+      sub->add_option("--alpha", args->vsnr.alpha,
+                      "Weight of perceived contrast against global precedence (0..1)")
+          ->check(CLI::Range(0.0, 1.0))
+          ->capture_default_str();
+      sub->add_option("--ppi", args->vsnr.resolution, "Display resolution, pixels per inch")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
+      sub->add_option("--distance", args->vsnr.distance, "Viewing distance, inches")
+          ->check(CLI::PositiveNumber)
+          ->capture_default_str();
+    }
     const MetricSpec* s = &spec;
     sub->callback([args, s] {
       const auto ref = read_luma(args->ref);
       const auto dist = read_luma(args->dist);
       const MetricSpec* chosen = s;
       if (args->variant == "ssim_mscale_new") chosen = find_metric("msssim_mscale_new");
-      const double value = chosen->compute(ref, dist);
+      const double value =
+          s->name == "vsnr" ? vsnr(ref, dist, args->vsnr) : chosen->compute(ref, dist);
       cli::print_result({{s->name, value}}, format_number(value));
     });
   }

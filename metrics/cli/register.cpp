@@ -24,8 +24,6 @@ void register_commands(CLI::App& app) {
   cli_detail::add_glcm(*metric);
   cli_detail::add_ace(*metric);
   cli_detail::add_quality(*metric);
-  cli::add_unbuilt_verb(*metric, "vsnr", "visual signal-to-noise ratio (Chandler & Hemami 2007)",
-                        4);
   cli_detail::add_batch(*metric);
   cli::add_unbuilt_verb(*metric, "temporal", "temporal coherence of a frame sequence", 10);
 }

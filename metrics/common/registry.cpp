@@ -56,6 +56,12 @@ const std::vector<MetricSpec>& metric_specs() {
        "Mannos-Sakrison CSF flattened below 7.89 cycles/degree, diagonal dip w = 0.7, 60 "
        "cycles/degree at Nyquist",
        wsnr},
+      {"vsnr", "visual signal-to-noise ratio in dB",
+       "Chandler & Hemami 2007 (vsnr.m defaults): 5-level 9/7 DWT (bior4.4, symmetric "
+       "extension), contrast thresholds a0 f^(a2 ln f + a1), global precedence, alpha = 0.04, "
+       "sRGB display b = 0, k = 0.02874, gamma = 2.2, 96 pixels/inch at 19.1 inches; +inf "
+       "below the detection threshold; needs 32×32",
+       static_cast<double (*)(const LumaImage&, const LumaImage&)>(vsnr)},
   };
   return specs;
 }

@@ -143,6 +143,27 @@ TEST(MetricCli, IdenticalImagesGiveNullPsnrWithAWarning) {
   EXPECT_EQ(text.out, "inf\n");
 }
 
+TEST(MetricCli, VsnrOfIdenticalImagesIsNullWithAWarningAndFlagsReachTheModel) {
+  const auto a = gray_png("vsnr_a.png", 64, 48, 41), b = gray_png("vsnr_b.png", 64, 48, 42);
+  auto j = json_of(run_percept({"metric", "vsnr", a.string(), a.string(), "--json"}));
+  EXPECT_TRUE(j["vsnr"].is_null());
+  EXPECT_NE(j["warnings"].dump().find("vsnr"), std::string::npos);
+  const auto la = percept::metrics::make_luma(64, 48, texture(64, 48, 41));
+  const auto lb = percept::metrics::make_luma(64, 48, texture(64, 48, 42));
+  j = json_of(run_percept({"metric", "vsnr", a.string(), b.string(), "--json"}));
+  EXPECT_EQ(j["vsnr"].get<double>(), percept::metrics::vsnr(la, lb));
+  percept::metrics::VsnrParams p;
+  p.alpha = 0.5;
+  p.resolution = 72;
+  p.distance = 30;
+  j = json_of(run_percept({"metric", "vsnr", a.string(), b.string(), "--alpha", "0.5", "--ppi",
+                           "72", "--distance", "30", "--json"}));
+  EXPECT_EQ(j["vsnr"].get<double>(), percept::metrics::vsnr(la, lb, p));
+  EXPECT_NE(j["vsnr"].get<double>(), percept::metrics::vsnr(la, lb));
+  const auto help = run_percept({"metric", "vsnr", "--help"});
+  EXPECT_NE(help.out.find("Chandler & Hemami 2007"), std::string::npos) << help.out;
+}
+
 TEST(MetricCli, SixteenBitAndFloatExr) {
   const int w = 24, h = 20;
   std::vector<float> v16, ex;
@@ -191,7 +212,8 @@ TEST(MetricCli, BadInputGivesOneClearSentence) {
       {{"metric", "ace", tiny4.string(), a.string()}, 2, "leaves no pixel pair"},
       {{"metric", "glcm", a.string(), "--levels", "1"}, 2, "between 2 and 65536"},
       {{"metric", "ace", a.string(), b.string(), "--raw-counts"}, 2, "same size"},
-      {{"metric", "vsnr", a.string(), a.string()}, 2, "not built yet"},
+      {{"metric", "vsnr", tiny.string(), tiny.string()}, 2, "at least 32×32"},
+      {{"metric", "vsnr", a.string(), a.string(), "--alpha", "2"}, 2, "alpha"},
   };
   for (const auto& c : cases) {
     const auto r = run_percept(c.args);

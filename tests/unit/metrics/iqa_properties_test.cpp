@@ -78,6 +78,7 @@ const std::vector<Named> metrics = {
      },
      1.0, true},
     {"ifc", ifc, NAN, false},  // unbounded: identical images give its maximum
+    {"vsnr", [](const LumaImage& a, const LumaImage& b) { return vsnr(a, b); }, INFINITY, false},
 };
 
 }  // namespace
@@ -197,4 +198,55 @@ TEST(QualityMetrics, PsnrAndSsimAgreeWithOpenCvQuality) {
   cv::quality::QualitySSIM::compute(ma, mb, map);
   const cv::Mat inner = map(cv::Rect(5, 5, a.width - 10, a.height - 10));
   EXPECT_NEAR(ssim(a, b), cv::mean(inner)[0], 1e-6);
+}
+
+// Chandler & Hemami 2007, §III-A: a distortion whose contrast is below the detection threshold
+// is invisible and VSNR = +∞; a change of brightness alone is visible (Weber's law branch).
+TEST(Vsnr, SubThresholdDistortionIsInfiniteAndVisibleOnesAreNot) {
+  const auto a = texture(128, 120, 21);
+  auto faint = a;
+  for (std::size_t i = 0; i < faint.pixels.size(); i += 97) faint.pixels[i] += 1;
+  EXPECT_EQ(vsnr(a, faint), INFINITY);
+  EXPECT_TRUE(std::isfinite(vsnr(a, add_noise(a, 3, 22))));
+  auto brighter = a;
+  for (auto& p : brighter.pixels) p = std::min(255.0, p + 4);
+  const double v = vsnr(a, brighter);
+  EXPECT_TRUE(std::isfinite(v));
+  EXPECT_GT(v, vsnr(a, add_noise(a, 3, 22)));
+}
+
+TEST(Vsnr, ViewingConditionsAndAlphaMatter) {
+  const auto a = texture(128, 120, 23), b = add_noise(blur(a, 1.0), 6, 24);
+  VsnrParams far;
+  far.distance = 60;  // finer detail falls below threshold from farther away
+  EXPECT_GT(vsnr(a, b, far), vsnr(a, b));
+  VsnrParams all_contrast;
+  all_contrast.alpha = 1;  // d = Ce alone: 20 log10(Ci / Ce)
+  EXPECT_NE(vsnr(a, b, all_contrast), vsnr(a, b));
+  VsnrParams bad;
+  bad.levels = 0;
+  EXPECT_THROW(vsnr(a, b, bad), percept::UsageError);
+}
+
+TEST(Vsnr, DepthIndependentOnTheDisplayScale) {
+  // The same picture as 8 and 16 bits (v·257) gives the same VSNR.
+  const auto a = texture(96, 90, 25), b = add_noise(a, 8, 26);
+  auto to16 = [](LumaImage img) {
+    for (auto& p : img.pixels) p = std::round(p) * 257;
+    img.bits = 16;
+    return img;
+  };
+  auto round8 = [](LumaImage img) {
+    for (auto& p : img.pixels) p = std::round(p);
+    return img;
+  };
+  EXPECT_NEAR(vsnr(to16(a), to16(b)), vsnr(round8(a), round8(b)), 1e-9);
+}
+
+TEST(Vsnr, FlatAndBlackReferences) {
+  const auto gray = make_luma(64, 64, std::vector<double>(64 * 64, 128.0));
+  const auto black = make_luma(64, 64, std::vector<double>(64 * 64, 0.0));
+  const auto t = texture(64, 64, 27);
+  EXPECT_EQ(vsnr(gray, t), -INFINITY);      // no signal contrast, visible distortion
+  EXPECT_TRUE(std::isnan(vsnr(black, t)));  // contrast undefined at zero luminance
 }

@@ -3,7 +3,8 @@
 // normalised matrices, features and ACE 1e-12 relative; PSNR, SNR and SSIM 1e-7 relative;
 // MS-SSIM, UQI and VIFP against NumPy transliterations of msssim.m, img_qi.m and
 // vifp_mscale.m, and of MeTriX MuX's nqm_modified.m and wsnr_modified.m (same algorithm,
-// other summation order): 1e-9 relative.
+// other summation order): 1e-9 relative. VSNR against a NumPy reading of vsnr.m on
+// PyWavelets' DWT: 1e-9 relative.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,6 +47,15 @@ const LumaImage& image(const std::string& name) {
 void expect_close(double actual, double expected, double tol, const std::string& what) {
   EXPECT_LE(std::abs(actual - expected), tol * std::max(1.0, std::abs(expected)))
       << what << ": " << actual << " vs " << expected;
+}
+
+// VSNR: null in the fixture stands for +inf (identical or sub-threshold).
+void expect_vsnr(const LumaImage& ref, const LumaImage& dist, const nlohmann::json& expected,
+                 const std::string& what) {
+  if (expected.is_null())
+    EXPECT_EQ(vsnr(ref, dist), INFINITY) << what;
+  else
+    expect_close(vsnr(ref, dist), expected, 1e-9, what + " vsnr");
 }
 
 }  // namespace
@@ -132,6 +142,7 @@ TEST(MetricsReference, PsnrSnrSsimMatchScikitImage) {
       else
         expect_close(wsnr(ref, dist), c["wsnr"], 1e-9, what + " wsnr");
     }
+    if (c.contains("vsnr")) expect_vsnr(ref, dist, c["vsnr"], what);
     if (c.contains("nqm") && !c["nqm"].is_null())
       expect_close(nqm(ref, dist), c["nqm"], 1e-9, what + " nqm");
   }
@@ -152,5 +163,28 @@ TEST(MetricsReference, MsssimUqiVifpNqmWsnrMatchTheMatlabAlgorithms) {
     expect_close(vifp(ref, dist), c["vifp"], 1e-9, what + " vifp");
     expect_close(nqm(ref, dist), c["nqm"], 1e-9, what + " nqm");
     expect_close(wsnr(ref, dist), c["wsnr"], 1e-9, what + " wsnr");
+    expect_vsnr(ref, dist, c["vsnr"], what);
+  }
+}
+
+TEST(MetricsReference, VsnrBranchesMatchTheNumPyReading) {
+  const auto& base = image("msssim_ref_177x183");
+  ASSERT_EQ(reference()["vsnr"].size(), 6u);
+  for (const auto& c : reference()["vsnr"]) {
+    const std::string what = c["kind"];
+    const int bits = c["bits"];
+    const auto ref =
+        bits == 8 ? base
+                  : make_luma(base.width, base.height, c["ref"].get<std::vector<double>>(), bits);
+    const auto dist =
+        make_luma(base.width, base.height, c["dist"].get<std::vector<double>>(), bits);
+    VsnrParams p;
+    if (c["params"].contains("alpha")) p.alpha = c["params"]["alpha"];
+    if (c["params"].contains("v")) p.distance = c["params"]["v"];
+    const double v = vsnr(ref, dist, p);
+    if (c["vsnr"].is_null())
+      EXPECT_EQ(v, INFINITY) << what;
+    else
+      expect_close(v, c["vsnr"], 1e-9, what + " vsnr");
   }
 }

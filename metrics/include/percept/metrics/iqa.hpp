@@ -62,4 +62,23 @@ double ifc(const LumaImage& ref, const LumaImage& dist);
 // identical images. Needs 8×8.
 double nqm(const LumaImage& ref, const LumaImage& dist);
 
+// Visual signal-to-noise ratio (Chandler & Hemami 2007, the authors' vsnr.m): contrast
+// detection thresholds on a 9/7 DWT, then perceived contrast and global precedence. The
+// defaults are vsnr.m's: an sRGB display (b, k, γ) at `resolution` pixels/inch seen from
+// `distance` inches, five DWT levels with gains 2^s, α = 0.04. Pixel values are read on the
+// 8-bit display scale (16-bit and float images are scaled to 0..255). In dB: +∞ for identical
+// images and for distortions below the detection threshold; NaN for a black reference, −∞ for
+// a visible distortion of a flat one. Needs 32×32.
+struct VsnrParams {
+  double alpha = 0.04;     // weight of perceived contrast against global precedence
+  double b = 0;            // display black-level offset
+  double k = 0.02874;      // pixel-value-to-voltage gain
+  double gamma = 2.2;      // display gamma
+  double resolution = 96;  // pixels per inch
+  double distance = 19.1;  // viewing distance, inches
+  int levels = 5;          // DWT levels
+};
+double vsnr(const LumaImage& ref, const LumaImage& dist, const VsnrParams& params);
+inline double vsnr(const LumaImage& ref, const LumaImage& dist) { return vsnr(ref, dist, {}); }
+
 }  // namespace percept::metrics

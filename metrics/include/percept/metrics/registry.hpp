@@ -16,7 +16,7 @@ struct MetricSpec {
 };
 
 // ace (G = 32, TNX = TNY = 4), psnr, snr, ssim, msssim, msssim_mscale_new, uqi, vifp, vif,
-// ifc, nqm, wsnr.
+// ifc, nqm, wsnr, vsnr.
 const std::vector<MetricSpec>& metric_specs();
 
 // nullptr when `name` is not a metric of metric_specs().
