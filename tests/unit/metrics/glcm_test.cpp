@@ -107,6 +107,52 @@ TEST(Glcm, SetMatchesSingleMatricesForAnyThreadCount) {
   }
 }
 
+// Straight from the definition: every reference pixel whose neighbour is inside.
+std::vector<std::uint64_t> naive_counts(const std::vector<std::uint16_t>& q, int w, int h, int g,
+                                        Displacement d) {
+  std::vector<std::uint64_t> c(static_cast<std::size_t>(g) * g, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int u = x + d.dx, v = y + d.dy;
+      if (u < 0 || u >= w || v < 0 || v >= h) continue;
+      ++c[static_cast<std::size_t>(q[y * w + x]) * g + q[v * w + u]];
+    }
+  return c;
+}
+
+// The fused kernels (G = 8, 16, 32, 64 with runs of consecutive dx), the generic loop and the
+// 32-bit counters must all equal the definition for any set (duplicates, odd counts,
+// displacements as large as the image, the border columns counted member by member) and
+// thread count.
+TEST(Glcm, EveryKernelMatchesTheDefinition) {
+  std::vector<Displacement> odd = {{1, 0},  {0, 1}, {-5, 2}, {3, 3},  {3, 3},
+                                   {-1, 4}, {6, 0}, {0, 9},  {-7, 1}, {2, -3}};
+  const std::vector<std::pair<int, int>> sizes = {{61, 47}, {9, 10}, {300, 12}, {13, 250}};
+  for (auto [w, h] : sizes)
+    for (int g : {2, 8, 16, 31, 32, 33, 64, 65})
+      for (const auto& set : {thesis_displacements(4, 4), odd}) {
+        const auto img = random_image(w, h, static_cast<unsigned>(w * 131 + g));
+        const auto q = quantise(img, g);
+        for (unsigned threads : {1u, 2u}) {
+          const auto got = glcm_set(q, w, h, g, set, false, threads);
+          for (std::size_t k = 0; k < set.size(); ++k)
+            ASSERT_EQ(got[k].counts, naive_counts(q, w, h, g, set[k]))
+                << w << "×" << h << " G " << g << " d (" << set[k].dx << ", " << set[k].dy
+                << ") threads " << threads;
+        }
+      }
+}
+
+// 16-bit counters flush every ⌊65535 / width⌋ rows: a flat image puts every pair in one cell.
+TEST(Glcm, CountersDoNotOverflowOnFlatImages) {
+  const int w = 700, h = 400;
+  const auto flat = make_luma(w, h, std::vector<double>(static_cast<std::size_t>(w) * h, 77.0));
+  const auto set = glcm_set(quantise(flat, 32), w, h, 32, thesis_displacements(4, 4), false, 2);
+  for (const auto& m : set) {
+    EXPECT_EQ(m.counts[9 * 32 + 9], m.pairs);
+  }
+}
+
 TEST(Haralick, ConstantMatrixConventions) {
   std::vector<double> p(9, 0.0);
   p[4] = 1.0;  // all pairs (1, 1)
