@@ -5,6 +5,7 @@
 #include "percept/core/cli.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/metrics/batch.hpp"
+#include "percept/metrics/registry.hpp"
 
 namespace percept::metrics::cli_detail {
 
@@ -19,10 +20,9 @@ void add_batch(CLI::App& metric) {
                     "Computes metrics for every original/distorted pair of a stimulus manifest, in "
                     "parallel, into a CSV (columns id, group, one per metric; docs/metrics.md)");
   sub->add_option("MANIFEST", args->manifest, "manifest.json (docs/formats.md)")->required();
-  sub->add_option(
-         "--metrics", args->metrics,
-         "Comma-separated: ace,psnr,snr,ssim,msssim,msssim_mscale_new,uqi,vifp,vif,ifc,nqm,wsnr")
-      ->required();
+  std::string known;
+  for (const auto& spec : metric_specs()) known += (known.empty() ? "" : ",") + spec.name;
+  sub->add_option("--metrics", args->metrics, "Comma-separated: " + known)->required();
   sub->add_option("--out,-o", args->out, "CSV to write")->required();
   sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->capture_default_str();

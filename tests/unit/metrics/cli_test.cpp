@@ -289,6 +289,12 @@ TEST(MetricCli, BatchWritesOneRowPerPair) {
   }
   EXPECT_FALSE(std::getline(in, line));
 
+  // Without --quiet, progress goes to stderr (a plain line when stderr is not a terminal).
+  const auto loud = run_percept({"metric", "batch", (dir / "manifest.json").string(), "--metrics",
+                                 "psnr,vsnr", "--out", csv.string(), "--threads", "2"});
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_NE(loud.err.find("metrics: 5/5"), std::string::npos) << loud.err;
+
   auto bad = run_percept({"metric", "batch", (dir / "manifest.json").string(), "--metrics",
                           "ace,frob", "--out", csv.string()});
   EXPECT_EQ(bad.exit_code, 2);
