@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <numeric>
 
 #include "percept/core/errors.hpp"
@@ -50,7 +51,7 @@ struct Model {
   std::vector<double> fs;  // centre spatial frequency of each DWT level, cycles/degree
 
   explicit Model(const VsnrParams& params) : p(params) {
-    const double pixels_per_degree = p.resolution * p.distance * std::tan(M_PI / 180);
+    const double pixels_per_degree = p.resolution * p.distance * std::tan(std::numbers::pi / 180);
     for (int s = 1; s <= p.levels; ++s) fs.push_back(pixels_per_degree * std::pow(2.0, -s));
   }
 
