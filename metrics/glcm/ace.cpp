@@ -17,10 +17,13 @@ double ace(const LumaImage& a, const LumaImage& b, const AceOptions& options) {
         std::to_string(b.width) + "×" + std::to_string(b.height) + ")");
   const auto set = thesis_displacements(options.tnx, options.tny);
   const int g = options.levels;
-  const auto ga =
-      glcm_set(quantise(a, g), a.width, a.height, g, set, options.symmetric, options.threads);
-  const auto gb =
-      glcm_set(quantise(b, g), b.width, b.height, g, set, options.symmetric, options.threads);
+  // Both images in one call: their 2 × |D| matrices share the threads (no idle core while the
+  // last matrices of the first image are counted).
+  const auto qa = quantise(a, g), qb = quantise(b, g);
+  const auto sets = glcm_sets({{&qa, a.width, a.height}, {&qb, b.width, b.height}}, g, set,
+                              options.symmetric, options.threads);
+  const auto& ga = sets[0];
+  const auto& gb = sets[1];
   double total = 0;
   for (std::size_t k = 0; k < set.size(); ++k) {
     double sum = 0;
