@@ -13,6 +13,7 @@
 
 #include "percept/metrics/ace.hpp"
 #include "percept/metrics/iqa.hpp"
+#include "percept/metrics/registry.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
@@ -241,6 +242,14 @@ TEST(MetricCli, HelpNamesThePaper) {
   const auto r = run_percept({"metric", "msssim", "--help"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("Wang, Simoncelli & Bovik 2003"), std::string::npos) << r.out;
+  // Every metric subverb states the paper and convention it follows (the registry's text).
+  for (const auto& spec : percept::metrics::metric_specs()) {
+    if (!spec.subverb) continue;
+    const auto h = run_percept({"metric", spec.name, "--help"});
+    EXPECT_EQ(h.exit_code, 0) << spec.name;
+    const std::string opening = spec.reference.substr(0, 18);  // "Copeland et al. 20", ...
+    EXPECT_NE(h.out.find(opening), std::string::npos) << spec.name << ": " << h.out;
+  }
 }
 
 TEST(MetricCli, BatchWritesOneRowPerPair) {

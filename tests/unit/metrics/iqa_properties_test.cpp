@@ -156,6 +156,8 @@ TEST(QualityMetrics, SizesAreChecked) {
   EXPECT_NO_THROW(vif(texture(65, 65, 1), texture(65, 65, 2)));
   EXPECT_THROW(ifc(texture(64, 90, 1), texture(64, 90, 1)), percept::UsageError);
   EXPECT_NO_THROW(ifc(texture(65, 65, 1), texture(65, 65, 2)));
+  EXPECT_THROW(vsnr(texture(31, 90, 1), texture(31, 90, 1)), percept::UsageError);
+  EXPECT_NO_THROW(vsnr(texture(32, 32, 1), texture(32, 32, 2)));
 }
 
 TEST(QualityMetrics, ConstantImagesDoNotDivideByZero) {
@@ -171,6 +173,9 @@ TEST(QualityMetrics, ConstantImagesDoNotDivideByZero) {
   EXPECT_NEAR(psnr(flat, flat2), 10 * std::log10(255.0 * 255 / 400), 1e-12);
   EXPECT_EQ(snr(black, flat), -INFINITY);
   EXPECT_TRUE(std::isnan(vifp(flat, flat2)));  // a flat reference carries no information
+  EXPECT_EQ(vsnr(flat, flat), INFINITY);
+  // Two flat images: no contrast error, only a brightness change (vsnr.m's Weber branch).
+  EXPECT_TRUE(std::isfinite(vsnr(flat, flat2)));
 }
 
 TEST(QualityMetrics, PeakFollowsTheBitDepth) {
