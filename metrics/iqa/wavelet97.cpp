@@ -38,16 +38,27 @@ int mirror(int i, int n) {
   return i < n ? i : p - 1 - i;
 }
 
-// out[i] = Σ_j h[j] · x[2i + 1 − j] along one line of n samples with stride `step`.
+// out[i] = Σ_j h[j] · x[2i + 1 − j] along one line of n samples with stride `step`. Outputs
+// whose taps all lie inside skip the mirroring.
 void analyse_line(const double* x, int n, std::ptrdiff_t step, double* lo, double* hi,
                   std::ptrdiff_t out_step) {
   const int m = (n + kTaps - 1) / 2;
   for (int i = 0; i < m; ++i) {
+    const int top = 2 * i + 1;  // the sample under tap 0; tap j reads top − j
     double a = 0, d = 0;
-    for (int j = 0; j < kTaps; ++j) {
-      const double v = x[mirror(2 * i + 1 - j, n) * step];
-      a += kLow[j] * v;
-      d += kHigh[j] * v;
+    if (top - (kTaps - 1) >= 0 && top < n) {
+      const double* p = x + static_cast<std::ptrdiff_t>(top) * step;
+      for (int j = 0; j < kTaps; ++j) {
+        const double v = p[-j * step];
+        a += kLow[j] * v;
+        d += kHigh[j] * v;
+      }
+    } else {
+      for (int j = 0; j < kTaps; ++j) {
+        const double v = x[mirror(top - j, n) * step];
+        a += kLow[j] * v;
+        d += kHigh[j] * v;
+      }
     }
     lo[i * out_step] = a;
     hi[i * out_step] = d;
@@ -67,8 +78,9 @@ Split analyse(const Plane& in) {
   auto columns = [&](const Plane& src, Plane& l, Plane& d) {
     l = Plane{w, h, std::vector<double>(static_cast<std::size_t>(w) * h)};
     d = l;
-    for (int x = 0; x < w; ++x)
+    parallel_for(static_cast<std::size_t>(w), 0, [&](std::size_t x) {
       analyse_line(src.v.data() + x, in.height, w, l.v.data() + x, d.v.data() + x, w);
+    });
   };
   Split s;
   columns(lo, s.ll, s.lh);  // low along x: LL and (low x, high y)
