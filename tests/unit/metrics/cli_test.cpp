@@ -13,6 +13,7 @@
 
 #include "percept/metrics/ace.hpp"
 #include "percept/metrics/iqa.hpp"
+#include "percept/metrics/registry.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
@@ -143,6 +144,27 @@ TEST(MetricCli, IdenticalImagesGiveNullPsnrWithAWarning) {
   EXPECT_EQ(text.out, "inf\n");
 }
 
+TEST(MetricCli, VsnrOfIdenticalImagesIsNullWithAWarningAndFlagsReachTheModel) {
+  const auto a = gray_png("vsnr_a.png", 64, 48, 41), b = gray_png("vsnr_b.png", 64, 48, 42);
+  auto j = json_of(run_percept({"metric", "vsnr", a.string(), a.string(), "--json"}));
+  EXPECT_TRUE(j["vsnr"].is_null());
+  EXPECT_NE(j["warnings"].dump().find("vsnr"), std::string::npos);
+  const auto la = percept::metrics::make_luma(64, 48, texture(64, 48, 41));
+  const auto lb = percept::metrics::make_luma(64, 48, texture(64, 48, 42));
+  j = json_of(run_percept({"metric", "vsnr", a.string(), b.string(), "--json"}));
+  EXPECT_EQ(j["vsnr"].get<double>(), percept::metrics::vsnr(la, lb));
+  percept::metrics::VsnrParams p;
+  p.alpha = 0.5;
+  p.resolution = 72;
+  p.distance = 30;
+  j = json_of(run_percept({"metric", "vsnr", a.string(), b.string(), "--alpha", "0.5", "--ppi",
+                           "72", "--distance", "30", "--json"}));
+  EXPECT_EQ(j["vsnr"].get<double>(), percept::metrics::vsnr(la, lb, p));
+  EXPECT_NE(j["vsnr"].get<double>(), percept::metrics::vsnr(la, lb));
+  const auto help = run_percept({"metric", "vsnr", "--help"});
+  EXPECT_NE(help.out.find("Chandler & Hemami 2007"), std::string::npos) << help.out;
+}
+
 TEST(MetricCli, SixteenBitAndFloatExr) {
   const int w = 24, h = 20;
   std::vector<float> v16, ex;
@@ -191,7 +213,8 @@ TEST(MetricCli, BadInputGivesOneClearSentence) {
       {{"metric", "ace", tiny4.string(), a.string()}, 2, "leaves no pixel pair"},
       {{"metric", "glcm", a.string(), "--levels", "1"}, 2, "between 2 and 65536"},
       {{"metric", "ace", a.string(), b.string(), "--raw-counts"}, 2, "same size"},
-      {{"metric", "vsnr", a.string(), a.string()}, 2, "not built yet"},
+      {{"metric", "vsnr", tiny.string(), tiny.string()}, 2, "at least 32×32"},
+      {{"metric", "vsnr", a.string(), a.string(), "--alpha", "2"}, 2, "alpha"},
   };
   for (const auto& c : cases) {
     const auto r = run_percept(c.args);
@@ -219,6 +242,14 @@ TEST(MetricCli, HelpNamesThePaper) {
   const auto r = run_percept({"metric", "msssim", "--help"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("Wang, Simoncelli & Bovik 2003"), std::string::npos) << r.out;
+  // Every metric subverb states the paper and convention it follows (the registry's text).
+  for (const auto& spec : percept::metrics::metric_specs()) {
+    if (!spec.subverb) continue;
+    const auto h = run_percept({"metric", spec.name, "--help"});
+    EXPECT_EQ(h.exit_code, 0) << spec.name;
+    const std::string opening = spec.reference.substr(0, 18);  // "Copeland et al. 20", ...
+    EXPECT_NE(h.out.find(opening), std::string::npos) << spec.name << ": " << h.out;
+  }
 }
 
 TEST(MetricCli, BatchWritesOneRowPerPair) {
@@ -266,6 +297,12 @@ TEST(MetricCli, BatchWritesOneRowPerPair) {
     EXPECT_EQ(v[2], percept::metrics::ssim(o, d));
   }
   EXPECT_FALSE(std::getline(in, line));
+
+  // Without --quiet, progress goes to stderr (a plain line when stderr is not a terminal).
+  const auto loud = run_percept({"metric", "batch", (dir / "manifest.json").string(), "--metrics",
+                                 "psnr,vsnr", "--out", csv.string(), "--threads", "2"});
+  ASSERT_EQ(loud.exit_code, 0) << loud.err;
+  EXPECT_NE(loud.err.find("metrics: 5/5"), std::string::npos) << loud.err;
 
   auto bad = run_percept({"metric", "batch", (dir / "manifest.json").string(), "--metrics",
                           "ace,frob", "--out", csv.string()});

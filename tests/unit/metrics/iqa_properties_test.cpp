@@ -78,6 +78,7 @@ const std::vector<Named> metrics = {
      },
      1.0, true},
     {"ifc", ifc, NAN, false},  // unbounded: identical images give its maximum
+    {"vsnr", [](const LumaImage& a, const LumaImage& b) { return vsnr(a, b); }, INFINITY, false},
 };
 
 }  // namespace
@@ -155,6 +156,8 @@ TEST(QualityMetrics, SizesAreChecked) {
   EXPECT_NO_THROW(vif(texture(65, 65, 1), texture(65, 65, 2)));
   EXPECT_THROW(ifc(texture(64, 90, 1), texture(64, 90, 1)), percept::UsageError);
   EXPECT_NO_THROW(ifc(texture(65, 65, 1), texture(65, 65, 2)));
+  EXPECT_THROW(vsnr(texture(31, 90, 1), texture(31, 90, 1)), percept::UsageError);
+  EXPECT_NO_THROW(vsnr(texture(32, 32, 1), texture(32, 32, 2)));
 }
 
 TEST(QualityMetrics, ConstantImagesDoNotDivideByZero) {
@@ -170,6 +173,9 @@ TEST(QualityMetrics, ConstantImagesDoNotDivideByZero) {
   EXPECT_NEAR(psnr(flat, flat2), 10 * std::log10(255.0 * 255 / 400), 1e-12);
   EXPECT_EQ(snr(black, flat), -INFINITY);
   EXPECT_TRUE(std::isnan(vifp(flat, flat2)));  // a flat reference carries no information
+  EXPECT_EQ(vsnr(flat, flat), INFINITY);
+  // Two flat images: no contrast error, only a brightness change (vsnr.m's Weber branch).
+  EXPECT_TRUE(std::isfinite(vsnr(flat, flat2)));
 }
 
 TEST(QualityMetrics, PeakFollowsTheBitDepth) {
@@ -197,4 +203,55 @@ TEST(QualityMetrics, PsnrAndSsimAgreeWithOpenCvQuality) {
   cv::quality::QualitySSIM::compute(ma, mb, map);
   const cv::Mat inner = map(cv::Rect(5, 5, a.width - 10, a.height - 10));
   EXPECT_NEAR(ssim(a, b), cv::mean(inner)[0], 1e-6);
+}
+
+// Chandler & Hemami 2007, §III-A: a distortion whose contrast is below the detection threshold
+// is invisible and VSNR = +∞; a change of brightness alone is visible (Weber's law branch).
+TEST(Vsnr, SubThresholdDistortionIsInfiniteAndVisibleOnesAreNot) {
+  const auto a = texture(128, 120, 21);
+  auto faint = a;
+  for (std::size_t i = 0; i < faint.pixels.size(); i += 97) faint.pixels[i] += 1;
+  EXPECT_EQ(vsnr(a, faint), INFINITY);
+  EXPECT_TRUE(std::isfinite(vsnr(a, add_noise(a, 3, 22))));
+  auto brighter = a;
+  for (auto& p : brighter.pixels) p = std::min(255.0, p + 4);
+  const double v = vsnr(a, brighter);
+  EXPECT_TRUE(std::isfinite(v));
+  EXPECT_GT(v, vsnr(a, add_noise(a, 3, 22)));
+}
+
+TEST(Vsnr, ViewingConditionsAndAlphaMatter) {
+  const auto a = texture(128, 120, 23), b = add_noise(blur(a, 1.0), 6, 24);
+  VsnrParams far;
+  far.distance = 60;  // finer detail falls below threshold from farther away
+  EXPECT_GT(vsnr(a, b, far), vsnr(a, b));
+  VsnrParams all_contrast;
+  all_contrast.alpha = 1;  // d = Ce alone: 20 log10(Ci / Ce)
+  EXPECT_NE(vsnr(a, b, all_contrast), vsnr(a, b));
+  VsnrParams bad;
+  bad.levels = 0;
+  EXPECT_THROW(vsnr(a, b, bad), percept::UsageError);
+}
+
+TEST(Vsnr, DepthIndependentOnTheDisplayScale) {
+  // The same picture as 8 and 16 bits (v·257) gives the same VSNR.
+  const auto a = texture(96, 90, 25), b = add_noise(a, 8, 26);
+  auto to16 = [](LumaImage img) {
+    for (auto& p : img.pixels) p = std::round(p) * 257;
+    img.bits = 16;
+    return img;
+  };
+  auto round8 = [](LumaImage img) {
+    for (auto& p : img.pixels) p = std::round(p);
+    return img;
+  };
+  EXPECT_NEAR(vsnr(to16(a), to16(b)), vsnr(round8(a), round8(b)), 1e-9);
+}
+
+TEST(Vsnr, FlatAndBlackReferences) {
+  const auto gray = make_luma(64, 64, std::vector<double>(64 * 64, 128.0));
+  const auto black = make_luma(64, 64, std::vector<double>(64 * 64, 0.0));
+  const auto t = texture(64, 64, 27);
+  EXPECT_EQ(vsnr(gray, t), -INFINITY);      // no signal contrast, visible distortion
+  EXPECT_TRUE(std::isnan(vsnr(black, t)));  // contrast undefined at zero luminance
 }
