@@ -11,6 +11,7 @@
 #include "percept/metrics/commands.hpp"
 #include "percept/render/commands.hpp"
 #include "percept/server/commands.hpp"
+#include "percept/study/commands.hpp"
 #include "project_commands.hpp"
 
 namespace {
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
   percept::metrics::register_commands(app);
   percept::analysis::register_commands(app);
   percept::server::register_commands(app);
+  percept::study::register_commands(app);
   percept::cli::register_project_commands(app);
 
   try {

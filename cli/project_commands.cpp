@@ -5,8 +5,6 @@
 namespace percept::cli {
 
 void register_project_commands(CLI::App& app) {
-  add_unbuilt_verb(app, "study", "Build a whole study (render or fractalize, then the manifest)",
-                   9);
   add_unbuilt_verb(app, "bench", "Run the benchmarks and the side-by-side comparisons", 9);
 }
 

@@ -112,6 +112,8 @@ nlohmann::json RenderResult::to_json() const {
                         {"config_hash", config_hash},
                         {"frames", frames_rendered},
                         {"seconds", seconds},
+                        {"render_seconds", render_seconds},
+                        {"encode_seconds", encode_seconds},
                         {"manifest", manifest.string()}};
   if (!gl.empty()) out["gl"] = gl;
   if (!warnings.empty()) out["warnings"] = warnings;
@@ -174,6 +176,8 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options) {
       progress.tick();
     }
   }
+  const auto rendered = std::chrono::steady_clock::now();
+  result.render_seconds = std::chrono::duration<double>(rendered - start).count();
   if (partial) {
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -238,7 +242,9 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options) {
       {"percept_version", std::string(version()) + " (git " + git_hash() + ")"},
       {"items", items}};
   write_manifest(result.manifest, manifest);
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto done = std::chrono::steady_clock::now();
+  result.seconds = std::chrono::duration<double>(done - start).count();
+  result.encode_seconds = std::chrono::duration<double>(done - rendered).count();
   return result;
 }
 

@@ -12,3 +12,12 @@ if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
 else()
   message(STATUS "browser tests skipped: node or /usr/bin/chromium missing")
 endif()
+
+# The whole path (issue #9): study build --preview, serve, two participants, export, analyze.
+if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
+  add_test(NAME browser.whole_path
+           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/whole_path.test.mjs)
+  set_tests_properties(browser.whole_path PROPERTIES
+    LABELS "browser;gl" TIMEOUT 600
+    ENVIRONMENT "PERCEPT_EXECUTABLE=$<TARGET_FILE:percept>;PERCEPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

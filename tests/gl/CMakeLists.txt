@@ -9,3 +9,5 @@ percept_add_test(render_methods_gl_test LABELS gl
   LIBS percept_render opencv_core nlohmann_json::nlohmann_json)
 target_include_directories(render_methods_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer
   ${PROJECT_SOURCE_DIR}/renderer/include)
+percept_add_test(study_build_gl_test LABELS gl integration SOURCES study_build_gltest.cpp
+  LIBS nlohmann_json::nlohmann_json)

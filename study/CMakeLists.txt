@@ -1,0 +1,13 @@
+# libpercept_study: a whole study from one config (`percept study build`). It joins the renderer
+# (scenes, fractalization), the metrics (batch) and the server's study reader (validation), so
+# it sits above those parts and below the executable.
+add_library(percept_study
+  src/study_config.cpp
+  src/scene_variant.cpp
+  src/protocol.cpp
+  src/build.cpp
+  cli/study_verb.cpp)
+target_include_directories(percept_study PUBLIC include PRIVATE src)
+target_link_libraries(percept_study
+  PUBLIC percept_core percept_render nlohmann_json::nlohmann_json
+  PRIVATE percept_metrics percept_server percept_warnings)

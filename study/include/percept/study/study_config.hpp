@@ -1,0 +1,52 @@
+#pragma once
+// A study config (stimuli_configs/*_study.json, region_methods_*.json; docs/studies.md): one
+// file that says what a study shows and how it is run. Either `stimuli` (the fractalization
+// pairs of thesis chapter 10, read by percept_render's patterns::load_study_config) or `scenes`
+// rendered with a list of methods (chapter 11), plus the `protocol` (a study definition whose
+// ranking tasks name the items that the build writes). Errors name the file, line and JSON path.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace percept::study {
+
+inline constexpr const char* kStudyConfigFormat = "percept-study-config/1";
+
+enum class StudyKind { fractalization, render };
+
+// One scene of a rendered study: a scene config, with the study's resolution, frame rate, loop
+// length and methods put in.
+struct SceneEntry {
+  std::filesystem::path config;  // resolved against the study config's folder
+  std::string name;              // the scene's own name unless renamed (item ids: <name>-<method>)
+  bool still = false;            // one frame: the camera and objects frozen at `still_time`
+  double still_time = 0.0;
+  std::optional<double> loop_seconds;  // retimes the animation keys to this loop length
+  std::string where;                   // JSON path of the entry, for messages
+};
+
+struct StudyConfig {
+  std::filesystem::path file;
+  std::string study_id;
+  std::string description;
+  StudyKind kind = StudyKind::render;
+  std::filesystem::path protocol;    // study definition template (resolved)
+  nlohmann::json completion;         // replaces the protocol's completion when set
+  std::vector<std::string> metrics;  // fractalization: batch metrics per pair
+  // render studies
+  int width = 640, height = 480;
+  double fps = 25.0;
+  nlohmann::json methods =
+      nlohmann::json::array();  // scene-format method entries, style/pattern put in
+  nlohmann::json video = nlohmann::json::object();  // scene-format output.video
+  std::vector<SceneEntry> scenes;
+  nlohmann::json canonical;  // the config as parsed: hashed into the study's config hash
+};
+
+// Reads and checks a study config; unknown keys are refused with their JSON path.
+StudyConfig load_study_config(const std::filesystem::path& file);
+
+}  // namespace percept::study

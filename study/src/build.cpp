@@ -1,0 +1,245 @@
+#include "percept/study/build.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "percept/core/config.hpp"
+#include "percept/core/errors.hpp"
+#include "percept/core/log.hpp"
+#include "percept/core/progress.hpp"
+#include "percept/core/sha256.hpp"
+#include "percept/core/version.hpp"
+#include "percept/metrics/batch.hpp"
+#include "percept/render/patterns/study.hpp"
+#include "percept/render/render.hpp"
+#include "percept/server/study.hpp"
+#include "protocol.hpp"
+#include "scene_variant.hpp"
+
+namespace percept::study {
+namespace fs = std::filesystem;
+namespace pt = percept::render::patterns;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+json read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw RuntimeError("cannot read " + file.string());
+  return json::parse(in);
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw RuntimeError("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, file);
+}
+
+std::uintmax_t folder_bytes(const fs::path& dir) {
+  std::uintmax_t total = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    if (entry.is_regular_file()) total += entry.file_size();
+  return total;
+}
+
+// Paths of a scene's manifest are relative to its own folder; the study's to the study's.
+void prefix_paths(json& files, const std::string& prefix) {
+  for (auto& [role, file] : files.items())
+    if (file.is_object() && file.contains("path"))
+      file["path"] = prefix + file["path"].get<std::string>();
+}
+
+void build_rendered(const StudyConfig& config, const BuildOptions& options, BuildResult& result,
+                    json& items, std::string& hash_input) {
+  const fs::path scenes_dir = options.out / "scenes";
+  std::set<std::string> names;
+  std::vector<render::Scene> scenes;
+  for (const auto& entry : config.scenes) {
+    scenes.push_back(study_scene(config, entry, options.preview));
+    if (!names.insert(scenes.back().name).second)
+      throw ConfigError(config.file.string() + " at " + entry.where + ": scene name '" +
+                        scenes.back().name + "' is used twice; rename one with \"name\"");
+  }
+  // Scenes of an earlier version of the config are not part of the study any more.
+  if (fs::is_directory(scenes_dir))
+    for (const auto& dir : fs::directory_iterator(scenes_dir))
+      if (dir.is_directory() && !names.count(dir.path().filename().string()) &&
+          fs::exists(dir.path() / "manifest.json"))
+        fs::remove_all(dir.path());
+
+  for (const auto& scene : scenes) {
+    render::RenderOptions ro;
+    ro.out_dir = scenes_dir / scene.name;
+    ro.force = options.force;
+    ro.backend = options.backend;
+    const auto r = render::render_scene(scene, ro);
+    SceneTiming t{scene.name,       r.skipped,       scene.frame_count(),
+                  scene.width,      scene.height,    scene.still() ? 0.0 : scene.fps,
+                  r.render_seconds, r.encode_seconds};
+    log::info(r.skipped ? "study: " + scene.name + " is current, not rendered"
+                        : "study: rendered " + scene.name);
+    result.scenes.push_back(t);
+    (r.skipped ? result.skipped : result.built) += 1;
+    result.render_seconds += r.render_seconds;
+    result.encode_seconds += r.encode_seconds;
+    hash_input += "\n" + scene.name + " " + r.config_hash;
+    json manifest = read_json(r.manifest);
+    const std::string prefix = "scenes/" + scene.name + "/";
+    for (auto item : manifest.at("items")) {
+      prefix_paths(item["files"], prefix);
+      if (item["attributes"].contains("buffers"))
+        item["attributes"]["buffers"]["path"] =
+            prefix + item["attributes"]["buffers"]["path"].get<std::string>();
+      items.push_back(item);
+    }
+  }
+}
+
+// metrics.csv as `percept analyze --metrics` reads it: item, then one column per metric.
+void write_metrics(const fs::path& manifest, const std::vector<std::string>& names,
+                   unsigned threads, const fs::path& out) {
+  const auto table = metrics::run_batch(metrics::read_pair_items(manifest), names, threads);
+  std::string csv = "item";
+  for (const auto& m : table.metrics) csv += "," + m;
+  csv += "\n";
+  char number[32];
+  for (std::size_t i = 0; i < table.items.size(); ++i) {
+    csv += table.items[i].id;
+    for (double v : table.values[i]) {
+      csv += ",";
+      if (std::isfinite(v)) {
+        std::snprintf(number, sizeof number, "%.17g", v);
+        csv += number;
+      }  // missing: an empty cell
+    }
+    csv += "\n";
+  }
+  write_text(out, csv);
+}
+
+void build_fractalization(const StudyConfig& config, const BuildOptions& options,
+                          BuildResult& result, json& items, std::string& hash_input) {
+  pt::StudyConfig stimuli = pt::load_study_config(config.file);
+  if (stimuli.study_id != config.study_id)
+    throw ConfigError(config.file.string() + ": study_id differs from the stimuli's");
+  if (options.preview < 1.0) {
+    // A multiple of 16 keeps every octave of the fractalization (f = 1, 2, 4) an exact tiling.
+    stimuli.size =
+        std::max(64, static_cast<int>(std::lround(stimuli.size * options.preview / 16.0)) * 16);
+    stimuli.pair_gap =
+        std::max(2, static_cast<int>(std::lround(stimuli.pair_gap * options.preview)));
+  }
+  pt::StudyBuildOptions o;
+  o.out = options.out;
+  o.force = options.force;
+  o.threads = options.threads;
+  Progress progress("fractalize " + config.study_id,
+                    stimuli.sets.size() * stimuli.classes.size() + stimuli.textures.size());
+  o.tick = [&progress] { progress.tick(); };
+  const auto start = Clock::now();
+  const auto built = pt::build_study(stimuli, o);
+  progress.finish();
+  result.render_seconds += since(start);
+  result.built = built.built;
+  result.skipped = built.skipped;
+  items = built.manifest_json.at("items");
+  hash_input += "\nstimuli " + stimuli.config_hash + " size " + std::to_string(stimuli.size);
+
+  const fs::path csv = options.out / "metrics.csv", stamp = options.out / "metrics.inputs";
+  std::error_code ignored;
+  if (config.metrics.empty()) {
+    fs::remove(csv, ignored);
+    fs::remove(stamp, ignored);
+    return;
+  }
+  std::string inputs = "metrics";
+  for (const auto& m : config.metrics) inputs.append(" ").append(m);
+  for (const auto& item : items) inputs.append("\n").append(item.dump());
+  inputs = sha256_hex(inputs.append("\n").append(version()));
+  std::string previous;
+  if (std::ifstream in(stamp); in) std::getline(in, previous);
+  if (!options.force && previous == inputs && fs::exists(csv)) {
+    log::info("study: metrics.csv is current");
+    return;
+  }
+  const auto metrics_start = Clock::now();
+  write_metrics(built.manifest, config.metrics, options.threads, csv);
+  write_text(stamp, inputs + "\n");
+  result.metrics_seconds += since(metrics_start);
+}
+
+}  // namespace
+
+fs::path default_out(const StudyConfig& config, double preview) {
+  return fs::path("var") / "studies" / (config.study_id + (preview < 1.0 ? "-preview" : ""));
+}
+
+json BuildResult::to_json() const {
+  json s = json::array();
+  for (const auto& t : scenes)
+    s.push_back({{"name", t.name},
+                 {"skipped", t.skipped},
+                 {"frames", t.frames},
+                 {"resolution", {t.width, t.height}},
+                 {"fps", t.fps},
+                 {"render_seconds", t.render_seconds},
+                 {"encode_seconds", t.encode_seconds}});
+  return {{"manifest", manifest.string()},
+          {"study", study.string()},
+          {"config_hash", config_hash},
+          {"items", items},
+          {"built", built},
+          {"skipped", skipped},
+          {"scenes", s},
+          {"render_seconds", render_seconds},
+          {"encode_seconds", encode_seconds},
+          {"metrics_seconds", metrics_seconds},
+          {"seconds", seconds},
+          {"bytes", bytes}};
+}
+
+BuildResult build(const StudyConfig& config, const BuildOptions& options) {
+  if (!(options.preview > 0.0 && options.preview <= 1.0))
+    throw UsageError("--preview must lie in (0, 1]");
+  const auto start = Clock::now();
+  BuildResult result;
+  fs::create_directories(options.out);
+  json items = json::array();
+  std::string hash_input = config.canonical.dump() + "\npreview " + std::to_string(options.preview);
+  if (config.kind == StudyKind::render)
+    build_rendered(config, options, result, items, hash_input);
+  else
+    build_fractalization(config, options, result, items, hash_input);
+  result.config_hash = sha256_hex(hash_input);
+  result.items = items.size();
+  for (auto& item : items) item["attributes"]["preview"] = options.preview;
+
+  // The study's manifest replaces the fractalization's own (same items, the study's hash).
+  result.manifest = options.out / "manifest.json";
+  const json manifest = {{"format", "percept-manifest/1"},
+                         {"study_id", config.study_id},
+                         {"config_hash", result.config_hash},
+                         {"percept_version", std::string(version()) + " (git " + git_hash() + ")"},
+                         {"items", items}};
+  write_text(result.manifest, manifest.dump(1) + "\n");
+  result.study = options.out / "study.json";
+  write_text(result.study, study_definition(config).dump(1) + "\n");
+  // The server's own reader checks the definition against the manifest: item ids, files, texts.
+  server::load_study(options.out);
+  result.seconds = since(start);
+  result.bytes = folder_bytes(options.out);
+  return result;
+}
+
+}  // namespace percept::study

@@ -1,0 +1,136 @@
+#include "percept/study/study_config.hpp"
+
+#include <cmath>
+#include <set>
+
+#include "percept/core/config.hpp"
+#include "percept/core/errors.hpp"
+
+namespace percept::study {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+bool is_word(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+
+fs::path existing_file(config::Node& node, std::string_view key, const fs::path& base) {
+  const fs::path path = base / node.string(key);
+  if (!fs::is_regular_file(path)) node.fail_at(key, "no such file: " + path.string());
+  return path;
+}
+
+// The six methods share one style and one pattern (thesis §11.2): entries without their own
+// get the study's.
+json method_entries(config::Node& root) {
+  std::optional<json> style, pattern;
+  if (auto s = root.optional("style")) style = s->json();
+  if (auto p = root.optional("pattern")) {
+    if (!p->is_object()) root.fail_at("pattern", "expected an object (docs/methods.md)");
+    pattern = p->json();
+  }
+  json out = json::array();
+  std::set<std::string> seen;
+  for (auto entry : root.array("methods")) {
+    json method;
+    if (entry.json().is_string()) {
+      method = {{"name", entry.as_string()}};
+    } else if (entry.is_object()) {
+      method = entry.json();
+      if (!method.contains("name") || !method["name"].is_string())
+        entry.fail("a method entry needs a \"name\"");
+    } else {
+      entry.fail("expected a method name or an object with \"name\"");
+    }
+    if (!seen.insert(method["name"].get<std::string>()).second)
+      entry.fail("method '" + method["name"].get<std::string>() + "' is listed twice");
+    if (style && !method.contains("style")) method["style"] = *style;
+    if (pattern && !method.contains("pattern")) method["pattern"] = *pattern;
+    out.push_back(method);
+  }
+  if (out.empty()) root.fail_at("methods", "a rendered study needs at least one method");
+  return out;
+}
+
+SceneEntry read_scene(config::Node node, const fs::path& base) {
+  SceneEntry entry;
+  entry.where = node.path();
+  entry.config = existing_file(node, "config", base);
+  entry.name = node.string("name", "");
+  if (!entry.name.empty() && !is_word(entry.name))
+    node.fail_at("name", "a scene name is a word of letters, digits, '_' or '-'");
+  entry.still = node.boolean("still", false);
+  entry.still_time = node.number_in("still_time", 0.0, 1e6, 0.0);
+  if (node.has("still_time") && !entry.still)
+    node.fail_at("still_time", "still_time needs \"still\": true");
+  if (node.has("loop_seconds")) {
+    if (entry.still) node.fail_at("loop_seconds", "a still has no loop");
+    entry.loop_seconds = node.number_in("loop_seconds", 0.04, 3600.0);
+  }
+  node.finish();
+  return entry;
+}
+
+}  // namespace
+
+StudyConfig load_study_config(const fs::path& file) {
+  if (!fs::is_regular_file(file))
+    throw UsageError("study config '" + file.string() + "' does not exist");
+  const auto doc = config::Document::load_file(file);
+  auto root = doc.root();
+  const fs::path base = file.parent_path();
+  StudyConfig c;
+  c.file = file;
+  c.canonical = doc.json();
+  const std::string format = root.string("format");
+  if (format != kStudyConfigFormat)
+    root.fail_at("format", std::string("expected \"") + kStudyConfigFormat + "\"");
+  c.study_id = root.string("study_id");
+  if (!is_word(c.study_id))
+    root.fail_at("study_id", "a study id is a word of letters, digits, '_' or '-'");
+  c.description = root.string("description");
+  c.protocol = existing_file(root, "protocol", base);
+  if (auto completion = root.optional("completion")) {
+    completion->string("code");
+    completion->string("redirect", "");
+    completion->finish();
+    c.completion = completion->json();
+  }
+  const bool stimuli = root.has("stimuli"), scenes = root.has("scenes");
+  if (stimuli == scenes)
+    root.fail(
+        "a study config has either \"stimuli\" (fractalization pairs) or \"scenes\" "
+        "(rendered with methods), not both and not neither");
+  if (stimuli) {
+    c.kind = StudyKind::fractalization;
+    root.optional("stimuli");  // its keys are checked by the fractalization reader
+    if (root.has("metrics"))
+      for (auto m : root.array("metrics")) c.metrics.push_back(m.as_string());
+  } else {
+    c.kind = StudyKind::render;
+    const auto resolution = root.numbers("resolution");
+    if (resolution.size() != 2 || resolution[0] != std::floor(resolution[0]) ||
+        resolution[1] != std::floor(resolution[1]) || resolution[0] < 16 || resolution[1] < 16 ||
+        resolution[0] > 8192 || resolution[1] > 8192)
+      root.fail_at("resolution", "expected [width, height], integers in [16, 8192]");
+    c.width = static_cast<int>(resolution[0]);
+    c.height = static_cast<int>(resolution[1]);
+    c.fps = root.number_in("fps", 1.0, 240.0);
+    c.methods = method_entries(root);
+    if (auto video = root.optional("video")) {
+      if (!video->is_object()) root.fail_at("video", "expected an object (docs/scene-format.md)");
+      c.video = video->json();
+    }
+    for (auto entry : root.array("scenes")) c.scenes.push_back(read_scene(entry, base));
+    if (c.scenes.empty()) root.fail_at("scenes", "a rendered study needs at least one scene");
+  }
+  root.finish();
+  return c;
+}
+
+}  // namespace percept::study
