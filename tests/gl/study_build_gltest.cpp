@@ -19,6 +19,11 @@ namespace {
 
 json read_json(const fs::path& file) { return json::parse(std::ifstream(file)); }
 
+std::string read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 class StudyBuildGLTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -114,7 +119,7 @@ TEST_F(StudyBuildGLTest, BuildsSkipsAndWritesWhatServeReads) {
       EXPECT_TRUE(fs::exists(dir_ / "out" / file["path"].get<std::string>())) << id << " " << role;
       if (role != "frames") {
         const auto sum = percept::test::run_process(
-            "sha256sum", {(dir_ / "out" / file["path"].get<std::string>()).string()});
+            "/usr/bin/sha256sum", {(dir_ / "out" / file["path"].get<std::string>()).string()});
         EXPECT_EQ(sum.out.substr(0, 64), file["sha256"]) << id << " " << role;
       }
     }
@@ -122,9 +127,13 @@ TEST_F(StudyBuildGLTest, BuildsSkipsAndWritesWhatServeReads) {
   EXPECT_EQ(study["id"], "tiny");
   EXPECT_EQ(study["completion"]["code"], "TINY-1");
 
-  // The still is the loop's pose at 0.25 s: a quarter turn, not frame 0.
-  const auto frame0 = read_json(dir_ / "out/scenes/ball_still/manifest.json");
-  EXPECT_EQ(frame0["items"][0]["kind"], "still");
+  // The still is the pose at 0.25 s of the 1 s turn: a quarter turn, which the loop retimed to
+  // 2 s shows at 0.5 s, frame 5 (texture mapping follows the surface, so the poses differ).
+  const fs::path frames = dir_ / "out/scenes/ball/ball/texture_mapping/frames";
+  const std::string still_png =
+      read_bytes(dir_ / "out/scenes/ball_still/ball_still/texture_mapping.png");
+  EXPECT_EQ(still_png, read_bytes(frames / "frame_0005.png"));
+  EXPECT_NE(still_png, read_bytes(frames / "frame_0000.png"));
 
   const auto again = build(config_);
   ASSERT_EQ(again.exit_code, 0) << again.err;
@@ -133,8 +142,8 @@ TEST_F(StudyBuildGLTest, BuildsSkipsAndWritesWhatServeReads) {
 
   // A served folder: the server's reader accepts it (a bad study would exit at once).
   const auto serve = percept::test::run_process(
-      "timeout", {"2", PERCEPT_EXECUTABLE, "serve", (dir_ / "out").string(), "--db",
-                  (dir_ / "db.sqlite").string(), "--port", "0"});
+      "/usr/bin/timeout", {"2", PERCEPT_EXECUTABLE, "serve", (dir_ / "out").string(), "--db",
+                           (dir_ / "db.sqlite").string(), "--port", "0"});
   EXPECT_EQ(serve.exit_code, 124) << serve.err;  // still serving when the timeout stops it
 }
 
