@@ -1,5 +1,6 @@
 #include "percept/study/study_config.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <set>
 
