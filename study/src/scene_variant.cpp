@@ -108,7 +108,9 @@ render::Scene study_scene(const StudyConfig& config, const SceneEntry& entry, do
   // loop, so that it still loops seamlessly.
   double fps = config.fps;
   if (duration > 0 && preview < 1.0) {
-    const double frames = std::max(2.0, std::round(duration * config.fps * preview));
+    // At least two frames and one per second (the renderer's lowest frame rate).
+    const double frames =
+        std::max({2.0, std::ceil(duration), std::round(duration * config.fps * preview)});
     fps = frames / duration;
   }
   if (duration > 0) j["fps"] = fps;

@@ -162,6 +162,24 @@ TEST_F(StudyBuildGLTest, PreviewScalesResolutionFramesAndPattern) {
   }
 }
 
+TEST_F(StudyBuildGLTest, PreviewAtTheExtremes) {
+  // 1 % of 64x48 is below the 16-pixel floor; 2 s at 0.1 fps would be no frame at all.
+  const auto r = build(config_, {"--preview", "0.01"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& item : read_json(dir_ / "out/manifest.json")["items"]) {
+    EXPECT_EQ(item["attributes"]["width"], 16);
+    EXPECT_EQ(item["attributes"]["height"], 16);
+    if (item["kind"] == "video") {
+      EXPECT_EQ(item["attributes"]["frames"], 2);
+      EXPECT_DOUBLE_EQ(item["attributes"]["fps"].get<double>(), 1.0);
+    }
+  }
+  // The full size after a preview in the same folder: every scene is rebuilt.
+  const auto full = build(config_);
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  EXPECT_EQ(json::parse(full.out)["built"], 2);
+}
+
 TEST_F(StudyBuildGLTest, BadConfigsAreRefusedWithTheirPlace) {
   json bad = config_;
   bad["scenes"][1]["colour"] = "red";
