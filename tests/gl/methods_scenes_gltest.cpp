@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "methods/pattern_spec.hpp"
 #include "methods_gl_support.hpp"
@@ -28,8 +29,9 @@ TEST(Methods, RenderEveryShippedSceneWithoutGlErrors) {
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs")) {
     if (entry.path().extension() != ".json") continue;
-    const auto text = entry.path().filename().string();
-    if (text.find("study") != std::string::npos) continue;  // study configs, not scenes
+    std::ifstream in(entry.path());
+    const auto format = nlohmann::json::parse(in, nullptr, true, true).value("format", "");
+    if (format != "percept-scene/1") continue;  // study configs, not scenes
     Scene scene = load_scene(entry.path());
     scene.width = 128;
     scene.height = 96;
