@@ -116,7 +116,7 @@ std::string figure_scale(const json& t) {
   p.x_range(lo - 0.15, hi + 0.15);
   p.y_range(-rows - 1, 0.5);
   p.title("Interval scale (thesis z-scores, eq. 10.3) and similarity groups");
-  p.x_axis("z-score (higher = ranked first, i.e. less distorted)", true);
+  p.x_axis("z-score (higher = ranked first: e.g. less distorted)", true);
   p.line(lo - 0.1, 0, hi + 0.1, 0, "#333", 1.5);
   // Items closer than a label's height share one label ("a, b, c").
   std::vector<std::pair<double, std::string>> pts;
@@ -208,7 +208,7 @@ std::string figure_rank_boxes(const json& t) {
 // Fig. 10.5: normal Q-Q plot of the proportions.
 std::string figure_qq(const json& t) {
   const auto& qq = t["qq"];
-  svg::Plot p(370, 300);
+  svg::Plot p(370, 300, 56, 16, 44, 44);
   double lo = 1e300, hi = -1e300, ylo = 1e300, yhi = -1e300;
   for (std::size_t i = 0; i < qq["sample"].size(); ++i) {
     lo = std::min(lo, d(qq["theoretical"][i]));
@@ -219,19 +219,16 @@ std::string figure_qq(const json& t) {
   const double pad = 0.05 * (yhi - ylo + 1e-9);
   p.x_range(lo - 0.2, hi + 0.2);
   p.y_range(ylo - pad, yhi + pad);
-  std::string title = "Normal Q-Q plot of the proportions";
-  p.title(title);
-  p.x_axis("theoretical quantiles", true);
+  p.title("Normal Q-Q plot of the proportions");
+  if (t.contains("shapiro_proportions") && t["shapiro_proportions"].contains("W"))
+    p.subtitle("Shapiro-Wilk W = " + f(t["shapiro_proportions"]["W"]) +
+               ", p = " + f(t["shapiro_proportions"]["p"]) + " (H0: normal)");
+  p.x_axis("theoretical normal quantiles", true);
   p.y_axis("proportion p (eq. 10.2)");
   const double a = d(qq["intercept"]), b = d(qq["slope"]);
   clipped_line(p, a, b, lo - 0.2, hi + 0.2, ylo - pad, yhi + pad, "#D55E00", "5 3");
   for (std::size_t i = 0; i < qq["sample"].size(); ++i)
     p.point(d(qq["theoretical"][i]), d(qq["sample"][i]), svg::color(0), 3.5);
-  if (t.contains("shapiro_proportions") && t["shapiro_proportions"].contains("W"))
-    p.text(p.right_edge() - 4, p.bottom_edge() - 8,
-           "Shapiro-Wilk W = " + f(t["shapiro_proportions"]["W"]) +
-               ", p = " + f(t["shapiro_proportions"]["p"]),
-           "end", 10.5);
   return p.str();
 }
 
@@ -245,10 +242,13 @@ std::string figure_durations(const json& t) {
     labels.push_back("position " + pos + " (n=" + std::to_string(v["n"].get<int>()) + ")");
     hi = std::max(hi, d(v["seconds"]["max"]));
   }
-  svg::Plot p(370, 300);
+  svg::Plot p(370, 300, 56, 16, 44, 44);
   p.x_range_categories(labels.size());
   p.y_range(0, hi * 1.05 + 1e-9);
   p.title("Ranking duration by presentation order");
+  if (t["durations"].contains("order_test"))
+    p.subtitle("order effect: Mann-Whitney U = " + f(t["durations"]["order_test"]["U"]) +
+               ", p = " + f(t["durations"]["order_test"]["p"]));
   p.y_axis("seconds");
   std::size_t k = 0;
   for (const auto& [pos, v] : by.items()) {
@@ -258,9 +258,6 @@ std::string figure_durations(const json& t) {
     ++k;
   }
   p.x_categories(labels, "");
-  if (t["durations"].contains("order_test"))
-    p.text(p.left() + 6, p.top() + 12, "Mann-Whitney p = " + f(t["durations"]["order_test"]["p"]),
-           "start", 10.5);
   return p.str();
 }
 
@@ -273,14 +270,17 @@ std::string figure_criteria(const json& t) {
   svg::Plot p(760, 300, 50, 130, 28, 90);
   p.x_range_categories(n + 1);
   p.y_range(0, 1);
-  p.title("Criteria used (share of answers per item, and over the task)");
+  p.title("Criteria used (share of answers per item, in scale order, and over the task)");
   p.y_axis("relative frequency");
   std::vector<std::string> labels;
   const double w = 0.8 / static_cast<double>(std::max<std::size_t>(k, 1));
+  // Items in the order of the scale (as the other figures), then the task as a whole.
+  const auto& order = t.contains("scale_order") ? t["scale_order"] : t["items"];
   for (std::size_t i = 0; i <= n; ++i) {
     const bool overall = i == n;
-    const json& row = overall ? c["overall"] : c["per_item"][t["items"][i].get<std::string>()];
-    labels.push_back(overall ? "all items" : t["labels"][i].get<std::string>());
+    const std::string id = overall ? "" : order[i].get<std::string>();
+    const json& row = overall ? c["overall"] : c["per_item"][id];
+    labels.push_back(overall ? "all items" : label_of(t, id));
     for (std::size_t j = 0; j < k; ++j) {
       const double v = d(row[names[j].get<std::string>()]);
       if (!std::isfinite(v)) continue;
@@ -289,6 +289,7 @@ std::string figure_criteria(const json& t) {
     }
   }
   p.x_categories(labels, "");
+  p.line(static_cast<double>(n) - 0.5, 0, static_cast<double>(n) - 0.5, 1, "#777", 1, "4 3");
   for (std::size_t j = 0; j < k; ++j) {
     const double y = p.top() + 10 + 16 * static_cast<double>(j);
     p.raw("<rect x=\"" + svg::num(p.right_edge() + 12) + "\" y=\"" + svg::num(y - 9) +
@@ -298,30 +299,116 @@ std::string figure_criteria(const json& t) {
   return p.str();
 }
 
-// Fig. 10.8: a metric against the z-scores with the regression line.
+// Fig. 10.8: a metric against the z-scores (z on the x axis, as the thesis) with the
+// regression line of the metric on z.
 std::string figure_correlation(const json& t, const json& c) {
-  svg::Plot p(370, 300);
+  svg::Plot p(370, 300, 60, 16, 44, 44);
   double lo = 1e300, hi = -1e300, ylo = 1e300, yhi = -1e300;
   for (std::size_t i = 0; i < c["x"].size(); ++i) {
-    lo = std::min(lo, d(c["x"][i]));
-    hi = std::max(hi, d(c["x"][i]));
-    ylo = std::min(ylo, d(c["z"][i]));
-    yhi = std::max(yhi, d(c["z"][i]));
+    lo = std::min(lo, d(c["z"][i]));
+    hi = std::max(hi, d(c["z"][i]));
+    ylo = std::min(ylo, d(c["x"][i]));
+    yhi = std::max(yhi, d(c["x"][i]));
   }
-  const double px = 0.06 * (hi - lo + 1e-12), py = 0.1 * (yhi - ylo + 1e-12);
+  const double px = 0.08 * (hi - lo + 1e-12), py = 0.08 * (yhi - ylo + 1e-12);
   p.x_range(lo - px, hi + px);
   p.y_range(ylo - py, yhi + py);
-  p.title(c["metric"].get<std::string>() + " vs z-score");
-  p.x_axis(c["metric"].get<std::string>(), true);
-  p.y_axis("z-score");
-  clipped_line(p, d(c["intercept"]), d(c["slope"]), lo - px, hi + px, ylo - py, yhi + py, "#D55E00",
-               "");
+  const std::string metric = c["metric"].get<std::string>();
+  p.title(metric + " against the z-scores");
+  p.subtitle("Pearson r = " + f(c["r"]) + ", r² = " + f(c["r2"]) + ", p = " + f(c["p"]) +
+             ", n = " + f(c["n"]));
+  p.x_axis("z-score (higher = ranked first)", true);
+  p.y_axis(metric);
+  if (c.contains("metric_on_z"))
+    clipped_line(p, d(c["metric_on_z"]["intercept"]), d(c["metric_on_z"]["slope"]), lo - px,
+                 hi + px, ylo - py, yhi + py, "#D55E00", "");
   for (std::size_t i = 0; i < c["x"].size(); ++i)
-    p.point(d(c["x"][i]), d(c["z"][i]), svg::color(0), 3.5,
-            label_of(t, c["items"][i].get<std::string>()));
-  p.text(p.left() + 6, p.top() + 12,
-         "r = " + f(c["r"]) + ", r² = " + f(c["r2"]) + ", p = " + f(c["p"]), "start", 10.5);
+    p.point(d(c["z"][i]), d(c["x"][i]), svg::color(0), 3.5,
+            label_of(t, c["items"][i].get<std::string>()) + ": z = " + f(c["z"][i]) + ", " +
+                metric + " = " + f(c["x"][i]));
   return p.str();
+}
+
+bool is_ace(const json& c) {
+  std::string m = c["metric"].get<std::string>();
+  for (auto& ch : m) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return m == "ace" || m.rfind("ace_", 0) == 0 || m.rfind("ace-", 0) == 0;
+}
+
+// Table 10.3: Pearson's r of every metric against the z-scores, one row per task.
+std::string table_10_3(const json& r) {
+  std::vector<std::string> metrics = r["metrics"].get<std::vector<std::string>>();
+  if (metrics.empty()) return "";
+  const double alpha = d(r["options"]["alpha"]);
+  std::ostringstream h;
+  h << "<h2>Correlation with the metrics, all tasks (Table 10.3)</h2><p class=\"note\">Pearson "
+       "r of each metric with the thesis z-scores of the task (signed; the thesis lists |r|). "
+       "<b>Bold</b>: p &lt; α = "
+    << f(r["options"]["alpha"]) << " (two-sided, n − 2 df, uncorrected); hover a cell for p and n; "
+    << "– : fewer than 3 items with a value.</p><div class=\"wide\"><table><tr><th>task</th>";
+  for (const auto& m : metrics) h << "<th>" << escape(m) << "</th>";
+  h << "</tr>";
+  for (const auto& t : r["tasks"]) {
+    h << "<tr><td>" << escape(t["task"].get<std::string>()) << "</td>";
+    for (const auto& m : metrics) {
+      const json* found = nullptr;
+      if (t.contains("correlations"))
+        for (const auto& c : t["correlations"])
+          if (c["metric"] == m) found = &c;
+      if (!found) {
+        h << "<td>–</td>";
+        continue;
+      }
+      const bool sig = d((*found)["p"]) < alpha;
+      h << "<td title=\"p = " << f((*found)["p"]) << ", n = " << f((*found)["n"]) << "\">"
+        << (sig ? "<b>" : "") << f((*found)["r"], 3) << (sig ? "</b>" : "") << "</td>";
+    }
+    h << "</tr>";
+  }
+  h << "</table></div>";
+  return h.str();
+}
+
+// What was computed and how (the paragraph a paper's methods section needs).
+std::string methods_html(const json& r) {
+  const auto& o = r["options"];
+  const bool rank_sum = o["groups_test"] == "rank-sum";
+  std::ostringstream h;
+  h << "<h2>Methods</h2><p class=\"methods\">Each participant's ranking is converted to "
+       "mid-ranks (rank 1 = the first position; tied items share the mean of the ranks they "
+       "span). <b>Concordance</b>: Kendall's W with the tie correction, tested by χ² = m(n − 1)W "
+       "with n − 1 degrees of freedom (H0: no agreement), for the merged panel and per "
+       "presentation position. <b>Scale</b>: the thesis's z-scores (eq. 10.2–10.3) from the mean "
+       "ranks, and Thurstone Case V fitted by maximum likelihood to all pairwise preferences (a "
+       "tie counts half a win each way; smooth prior of 0.5 virtual tied comparisons per pair), "
+       "with 95 % percentile intervals from "
+    << f(o["bootstrap"]) << " bootstrap resamples of the participants (seed " << f(o["seed"])
+    << "). <b>Normality</b> of the proportions: Shapiro–Wilk (Royston's algorithm). "
+       "<b>Pairwise differences</b> and similarity groups: for each of the n(n − 1)/2 pairs of "
+       "items of a task, "
+    << (rank_sum
+            ? "the Wilcoxon rank-sum (Mann–Whitney U) test on the two items' rank columns, as in "
+              "the thesis (normal approximation with the tie-corrected variance and a continuity "
+              "correction; exact when both samples have at most 8 values and nothing is tied). "
+              "It treats the ranks one participant gives as independent samples, which they "
+              "are not (see docs/analysis.md, simulated observers); the paired signed-rank "
+              "test is in <code>pairwise.csv</code> too"
+            : "the Wilcoxon signed-rank test on the per-participant rank differences (paired: "
+              "every participant ranked both items; zero differences are dropped; exact "
+              "permutation distribution of the mid-rank sum for n ≤ 50 without zeros, else the "
+              "normal approximation with the tie-corrected variance, no continuity correction); "
+              "the thesis's rank-sum test is in <code>pairwise.csv</code> too")
+    << ", two-sided, at α = " << f(o["alpha"]) << ", "
+    << (o["holm"].get<bool>()
+            ? "with Holm's step-down correction over the pairs of each task"
+            : "without correction for the number of pairs (percept analyze --holm applies "
+              "Holm's step-down correction)")
+    << ". A similarity group is a maximal run of consecutive items along the z-score scale with "
+       "no significant pair. <b>Order effect</b>: Mann–Whitney U test of the ranking durations "
+       "(client clock) between the first two presentation positions. <b>Metrics</b>: Pearson's "
+       "r with its two-sided p and least-squares regression lines. Box plots: quartiles of R's "
+       "type 7, whiskers at the minimum and maximum.</p>";
+  return h.str();
 }
 
 std::string w_row(const std::string& name, const json& w) {
@@ -337,24 +424,41 @@ std::string w_row(const std::string& name, const json& w) {
 
 std::string render_report_html(const json& r) {
   std::ostringstream h;
+  std::string study;
+  if (r.contains("study_ids"))
+    for (const auto& id : r["study_ids"])
+      study += (study.empty() ? "" : ", ") + id.get<std::string>();
   h << "<!DOCTYPE html><html lang=\"en\"><head><meta charset=\"utf-8\">"
-       "<title>Percept analysis</title><style>"
+       "<title>Percept analysis"
+    << (study.empty() ? "" : ": " + escape(study))
+    << "</title><style>"
        "body{font-family:sans-serif;max-width:1000px;margin:24px auto;color:#222;padding:0 12px}"
        "table{border-collapse:collapse;margin:8px 0 16px}td,th{border:1px solid #ccc;"
        "padding:3px 8px;text-align:right;font-size:13px}th{background:#f2f2f2}"
        "td:first-child,th:first-child{text-align:left}.figs{display:flex;flex-wrap:wrap;gap:12px}"
        "h2{border-bottom:2px solid #0072B2;padding-bottom:4px}.note{color:#555;font-size:13px}"
+       ".methods{font-size:14px;line-height:1.45}.wide{overflow-x:auto}"
+       ".simulated{background:#fde8e0;border:2px solid #D55E00;padding:8px 12px;font-weight:bold}"
+       "details summary{cursor:pointer;color:#0072B2;margin:6px 0}"
        "</style></head><body>";
   const auto& o = r["options"];
-  h << "<h1>Percept: analysis of the rankings</h1><p class=\"note\">"
-    << r["participants"]["included"] << " of " << r["participants"]["total"]
+  const auto& parts = r["participants"];
+  h << "<h1>Percept: analysis of the rankings" << (study.empty() ? "" : " — " + escape(study))
+    << "</h1>";
+  if (parts.contains("simulated") && parts["simulated"].get<std::size_t>() > 0)
+    h << "<p class=\"simulated\">" << parts["simulated"]
+      << " of these participants are simulated observers (recruitment parameter "
+         "SIMULATED_OBSERVER): validation data, not a study.</p>";
+  h << "<p class=\"note\">" << parts["included"] << " of " << parts["total"]
     << " participants included" << (o["all_participants"].get<bool>() ? "" : " (completed only)")
-    << ". Similarity groups and pairwise tests: "
-    << (o["groups_test"] == "rank-sum"
-            ? "Wilcoxon rank-sum (Mann-Whitney U) on the rank columns, as in the thesis"
-            : "Wilcoxon signed-rank on the per-judge rank differences (paired)")
+    << "; " << r["tasks"].size() << (r["tasks"].size() == 1 ? " ranking task" : " ranking tasks")
+    << ". Similarity groups: "
+    << (o["groups_test"] == "rank-sum" ? "Wilcoxon rank-sum (as the thesis)"
+                                       : "Wilcoxon signed-rank (paired)")
     << ", α = " << f(o["alpha"]) << (o["holm"].get<bool>() ? ", Holm-corrected" : ", uncorrected")
-    << ". Both tests are in <code>pairwise.csv</code>. Quartiles are R's type 7.</p>";
+    << ". Tables: <code>scale.csv</code>, <code>pairwise.csv</code> (both tests), "
+       "<code>kendall_w.csv</code> and the others next to this file.</p>";
+  h << methods_html(r);
   for (const auto& t : r["tasks"]) {
     const std::string task = t["task"].get<std::string>();
     h << "<h2>Task " << escape(task) << "</h2><p class=\"note\">" << t["judges"] << " judges, "
@@ -366,11 +470,16 @@ std::string render_report_html(const json& r) {
       for (const auto& [pos, w] : t["kendall_w"]["by_position"].items())
         h << w_row("presented at position " + pos, w);
     h << "</table>";
-    if (!t.contains("thesis")) continue;
+    if (!t.contains("thesis")) {
+      h << "<p class=\"note\">Fewer than two items: no scale.</p>";
+      continue;
+    }
     h << "<h3>Interval scale (Fig. 10.2, Table 10.2)</h3><p class=\"note\">Dashed frames: "
          "similarity groups, the maximal runs of consecutive items (in the order of the scale) "
-         "whose every pair is not significantly different.</p>"
-      << figure_scale(t);
+         "whose every pair is not significantly different ("
+      << (t["pairwise"]["groups_test"] == "rank-sum" ? "rank-sum" : "signed-rank")
+      << " test, α = " << f(t["pairwise"]["alpha"])
+      << (t["pairwise"]["holm"].get<bool>() ? ", Holm" : "") << ").</p>" << figure_scale(t);
     h << "<table><tr><th>item</th><th>mean rank</th><th>p (10.2)</th><th>z (10.3)</th>"
          "<th>Case V (JOD)</th><th>95 % interval</th></tr>";
     for (const auto& idj : t["scale_order"]) {
@@ -385,20 +494,52 @@ std::string render_report_html(const json& r) {
     h << "</table>" << figure_case_v(t);
     h << "<h3>Ranks, normality and durations (Fig. 10.3–10.5)</h3>" << figure_rank_boxes(t)
       << "<div class=\"figs\">" << figure_qq(t) << figure_durations(t) << "</div>";
-    if (t.contains("criteria")) h << "<h3>Criteria (Fig. 10.6)</h3>" << figure_criteria(t);
-    if (!t["correlations"].empty()) {
-      h << "<h3>Correlation with the metrics (Table 10.3, Fig. 10.8)</h3><table><tr>"
-           "<th>metric</th><th>n</th><th>Pearson r</th><th>p</th><th>slope</th>"
-           "<th>intercept</th><th>r²</th></tr>";
+    if (!t["durations"].contains("by_position"))
+      h << "<p class=\"note\">No durations recorded for this task.</p>";
+    h << "<h3>Criteria (Fig. 10.6)</h3>";
+    if (t.contains("criteria"))
+      h << figure_criteria(t);
+    else
+      h << "<p class=\"note\">No criteria form was answered for the items of this task.</p>";
+    h << "<h3>Correlation with the metrics (Table 10.3, Fig. 10.8)</h3>";
+    if (t["correlations"].empty()) {
+      h << "<p class=\"note\">"
+        << (r["metrics"].empty()
+                ? "No metrics given: <code>percept metric batch MANIFEST --metrics ace,… --out "
+                  "metrics.csv</code>, then <code>percept analyze … --metrics metrics.csv</code>."
+                : "Fewer than three items of this task have metric values.")
+        << "</p>";
+      continue;
+    }
+    h << "<table><tr><th>metric</th><th>n</th><th>Pearson r</th><th>p</th>"
+         "<th>r²</th><th>line: metric = a + b·z</th></tr>";
+    for (const auto& c : t["correlations"])
+      h << "<tr><td>" << escape(c["metric"].get<std::string>()) << "</td><td>" << c["n"]
+        << "</td><td>" << f(c["r"]) << "</td><td>" << f(c["p"]) << "</td><td>" << f(c["r2"])
+        << "</td><td>"
+        << (c.contains("metric_on_z") ? "a = " + f(c["metric_on_z"]["intercept"]) +
+                                            ", b = " + f(c["metric_on_z"]["slope"])
+                                      : "–")
+        << "</td></tr>";
+    h << "</table><div class=\"figs\">";
+    std::size_t others = 0;
+    for (const auto& c : t["correlations"])
+      if (is_ace(c))
+        h << figure_correlation(t, c);
+      else
+        ++others;
+    h << "</div>";
+    if (others > 0) {
+      h << "<details><summary>"
+        << (others == 1 ? std::string("Scatter plot of the other metric")
+                        : "Scatter plots of the " + std::to_string(others) + " other metrics")
+        << "</summary><div class=\"figs\">";
       for (const auto& c : t["correlations"])
-        h << "<tr><td>" << escape(c["metric"].get<std::string>()) << "</td><td>" << c["n"]
-          << "</td><td>" << f(c["r"]) << "</td><td>" << f(c["p"]) << "</td><td>" << f(c["slope"])
-          << "</td><td>" << f(c["intercept"]) << "</td><td>" << f(c["r2"]) << "</td></tr>";
-      h << "</table><div class=\"figs\">";
-      for (const auto& c : t["correlations"]) h << figure_correlation(t, c);
-      h << "</div>";
+        if (!is_ace(c)) h << figure_correlation(t, c);
+      h << "</div></details>";
     }
   }
+  h << table_10_3(r);
   h << "</body></html>\n";
   return h.str();
 }

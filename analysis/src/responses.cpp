@@ -82,6 +82,10 @@ std::vector<Participant> parse_responses(const std::string& text, const std::str
     Participant p;
     p.id = get_string(o, "participant", at, true);
     p.status = get_string(o, "status", at, false);
+    p.study_id = get_string(o, "study_id", at, false);
+    if (o.contains("recruitment") && o["recruitment"].is_object())
+      for (const auto& [key, value] : o["recruitment"].items())
+        if (value.is_string()) p.recruitment[key] = value.get<std::string>();
     if (o.contains("assignment") && o["assignment"].is_object()) {
       const json& a = o["assignment"];
       p.condition = get_string(a, "condition", at + ": assignment", false);

@@ -254,6 +254,9 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
                {"items", ids},
                {"x", x},
                {"z", y}};
+    // The thesis draws Fig. 10.8 as the regression of the metric on z (z on the x axis).
+    const auto inv = pearson(y, x);
+    cj["metric_on_z"] = {{"slope", inv.slope}, {"intercept", inv.intercept}};
     if (!r.warning.empty()) cj["warning"] = r.warning;
     cors.push_back(cj);
   }
@@ -344,8 +347,17 @@ json analyze_study(const std::vector<Participant>& participants,
   for (const auto* p : included) kept.push_back(*p);
   json out;
   out["format"] = "percept-analysis/1";
-  out["participants"] = {
-      {"total", participants.size()}, {"included", included.size()}, {"by_status", by_status}};
+  std::set<std::string> study_ids;
+  std::size_t simulated = 0;
+  for (const auto& p : participants) {
+    if (!p.study_id.empty()) study_ids.insert(p.study_id);
+    simulated += p.recruitment.count("SIMULATED_OBSERVER");
+  }
+  out["study_ids"] = std::vector<std::string>(study_ids.begin(), study_ids.end());
+  out["participants"] = {{"total", participants.size()},
+                         {"included", included.size()},
+                         {"by_status", by_status},
+                         {"simulated", simulated}};
   out["options"] = {{"alpha", o.alpha},
                     {"holm", o.holm},
                     {"groups_test", o.pair_test == PairTest::rank_sum ? "rank-sum" : "signed-rank"},

@@ -119,6 +119,12 @@ void Plot::y_axis(const std::string& label, bool grid) {
   if (!label.empty()) text(14, (top_ + height_ - bottom_) / 2, label, "middle", 11, -90);
 }
 
+void Plot::subtitle(const std::string& t) {
+  body_ += "<text x=\"" + num(width_ / 2) +
+           "\" y=\"31\" text-anchor=\"middle\" font-size=\"11\" fill=\"#444\">" + escape(t) +
+           "</text>";
+}
+
 void Plot::x_categories(const std::vector<std::string>& labels, const std::string& label) {
   line(x0_, y0_, x1_, y0_, "#333", 1);
   std::size_t longest = 0;

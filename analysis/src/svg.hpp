@@ -22,6 +22,8 @@ class Plot {
   double Y(double y) const;
 
   void title(const std::string& text);
+  // A second line under the title (test results): needs top ≥ 40.
+  void subtitle(const std::string& text);
   void x_axis(const std::string& label, bool grid = false);
   void y_axis(const std::string& label, bool grid = true);
   // Category axis: labels at x = 0..n−1 (rotated when long).

@@ -12,3 +12,11 @@ if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
 else()
   message(STATUS "browser tests skipped: node or /usr/bin/chromium missing")
 endif()
+
+# The analysis report as a reader sees it (analysis/, docs/analysis.md).
+if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
+  add_test(NAME browser.report COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report.test.mjs)
+  set_tests_properties(browser.report PROPERTIES
+    LABELS browser TIMEOUT 120
+    ENVIRONMENT "PERCEPT_EXECUTABLE=$<TARGET_FILE:percept>;PERCEPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -123,6 +123,10 @@ TEST(SimulatedObservers, RecoverTheLatentScaleThroughTheWholePipeline) {
   }
   const json res = json::parse(slurp(work / "out" / "results.json"));
   ASSERT_EQ(res["tasks"].size(), 3u);
+  // The analysis and its report say that these are simulated observers.
+  EXPECT_EQ(res["participants"]["simulated"], 50);
+  EXPECT_EQ(res["study_ids"], json::array({"simulated-observers"}));
+  EXPECT_NE(slurp(work / "out" / "report.html").find("class=\"simulated\""), std::string::npos);
   for (const auto& t : res["tasks"]) {
     const std::string task = t["task"].get<std::string>();
     SCOPED_TRACE(task);

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "percept/analysis/correlation.hpp"
 #include "percept/analysis/ranking.hpp"
 #include "percept/analysis/responses.hpp"
 #include "process.hpp"
@@ -99,8 +100,23 @@ TEST_F(AnalyzeCli, WritesResultsTablesAndReport) {
   EXPECT_EQ(s1["correlations"][0]["metric"], "ace");
   EXPECT_LT(s1["correlations"][0]["r"].get<double>(), -0.8);  // ACE predicts distortion
 
+  // Fig. 10.8's line is the regression of the metric on z (the thesis's orientation).
+  const json& ace = s1["correlations"][0];
+  const auto inv = percept::analysis::pearson(ace["z"].get<std::vector<double>>(),
+                                              ace["x"].get<std::vector<double>>());
+  EXPECT_DOUBLE_EQ(ace["metric_on_z"]["slope"].get<double>(), inv.slope);
+  EXPECT_DOUBLE_EQ(ace["metric_on_z"]["intercept"].get<double>(), inv.intercept);
+  EXPECT_NEAR(inv.slope * ace["slope"].get<double>(), ace["r2"].get<double>(), 1e-12);
+  EXPECT_EQ(res["participants"]["simulated"], 0);
+
   const std::string html = slurp(dir_ / "report.html");
   EXPECT_NE(html.find("<svg"), std::string::npos);
+  // The methods paragraph names the tests, the correction and α.
+  EXPECT_NE(html.find("<h2>Methods</h2>"), std::string::npos);
+  EXPECT_NE(html.find("without correction for the number of pairs"), std::string::npos);
+  EXPECT_NE(html.find("Kendall's W with the tie correction"), std::string::npos);
+  EXPECT_NE(html.find("Table 10.3)</h2>"), std::string::npos);     // the all-tasks table
+  EXPECT_EQ(html.find("class=\"simulated\""), std::string::npos);  // no banner
   EXPECT_NE(html.find("Table 10.1"), std::string::npos);
   EXPECT_NE(html.find("Wilcoxon rank-sum"), std::string::npos);              // says which test
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // no external load
@@ -116,7 +132,11 @@ TEST_F(AnalyzeCli, SignedRankGroupsAndHolm) {
   EXPECT_EQ(res["tasks"][0]["pairwise"]["groups_test"], "signed-rank");
   for (const auto& c : res["tasks"][0]["pairwise"]["signed_rank"])
     EXPECT_GE(c["p_adjusted"].get<double>(), c["p"].get<double>());
-  EXPECT_NE(slurp(dir_ / "report.html").find("signed-rank"), std::string::npos);
+  const std::string html = slurp(dir_ / "report.html");
+  EXPECT_NE(html.find("signed-rank"), std::string::npos);
+  EXPECT_NE(html.find("with Holm's step-down correction over the pairs"), std::string::npos);
+  EXPECT_NE(html.find("Wilcoxon signed-rank test on the per-participant rank differences"),
+            std::string::npos);
 }
 
 TEST_F(AnalyzeCli, RefusesBadInput) {

@@ -18,7 +18,10 @@ struct Trial {
 };
 
 struct Participant {
-  std::string id, status, condition;
+  std::string id, status, condition, study_id;
+  // Recruitment parameters as recorded at the session start (string values only). A
+  // SIMULATED_OBSERVER entry marks a simulated observer (tests/simulation): the report says so.
+  std::map<std::string, std::string> recruitment;
   std::vector<std::string> task_order;
   std::vector<Trial> trials;
   // criteria[item][name] = used (booleans only; free text is kept in criteria_text)
