@@ -7,6 +7,7 @@
 //     recovery of μ by the thesis z and Case V (Pearson r), against the number of observers.
 //   null_calibration [--panels 1000] [--observers 50] [--scale-panels 100] [--threads 8]
 //                    [--seed 1] [--work DIR]   (DIR on tmpfs keeps fsync out of the timing)
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,6 +46,8 @@ std::map<std::string, ObserverModel> scale_models() {
   }
   for (int i = 0; i < 6; ++i) m["R"].latent[std::string("R-") + methods[i]] = mu_r[i];
   m["S1"].tie_threshold = m["S2"].tie_threshold = tie;
+  // σ = 0.6: W ≈ 0.6–0.7, the concordance the thesis measured (Table 10.1).
+  for (auto& [task, model] : m) model.sigma = 0.6;
   return m;
 }
 
@@ -63,6 +66,11 @@ double se_of(const std::vector<double>& v) {
   double ss = 0;
   for (double x : v) ss += (x - m) * (x - m);
   return std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+}
+
+double share_at_least(const std::vector<double>& v, double x) {
+  return static_cast<double>(std::count_if(v.begin(), v.end(), [&](double r) { return r >= x; })) /
+         static_cast<double>(v.size());
 }
 
 }  // namespace
@@ -94,8 +102,8 @@ int main(int argc, char** argv) {
   json report = {{"observers_per_panel", observers}, {"alpha", 0.05}, {"seed", seed}};
   const std::vector<std::string> column_tasks = {"S1", "S2"}, row_tasks = {"R"};
 
-  // Null panels.
-  {
+  // Null panels (--panels 0 skips them).
+  if (panels > 0) {
     std::map<std::string, ObserverModel> models;
     for (const char* task : {"S1", "S2"}) models[task].tie_threshold = tie;
     models["R"] = ObserverModel{};
@@ -189,7 +197,9 @@ int main(int argc, char** argv) {
                 {"r_thesis_z_mean", mean_of(r_z[task])},
                 {"r_thesis_z_min", *std::min_element(r_z[task].begin(), r_z[task].end())},
                 {"r_case_v_mean", mean_of(r_cv[task])},
-                {"r_case_v_min", *std::min_element(r_cv[task].begin(), r_cv[task].end())}};
+                {"r_case_v_min", *std::min_element(r_cv[task].begin(), r_cv[task].end())},
+                {"share_r_thesis_z_ge_0.98", share_at_least(r_z[task], 0.98)},
+                {"share_r_case_v_ge_0.98", share_at_least(r_cv[task], 0.98)}};
       if (task == "R")
         e["W_expected_exact"] = expected_kendall_w_strict(mu, model.sigma, observers);
       scale[task] = e;

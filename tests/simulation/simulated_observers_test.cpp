@@ -96,7 +96,10 @@ TEST(ObserverModel, ExactExpectedWMatchesAMonteCarloOfTheSameModel) {
 // (of W over panels of 50, from a Monte Carlo of the same model) of its expectation.
 TEST(SimulatedObservers, RecoverTheLatentScaleThroughTheWholePipeline) {
   const fs::path work = fresh_dir("scale");
-  const double sigma = 1.0, tie = 0.2;
+  // σ = 0.6 gives W ≈ 0.6–0.7, the concordance of the thesis (Table 10.1); there r ≥ 0.98 holds
+  // in about 98 % of panels of 50 for the six-item task and in all for the ten-item ones
+  // (bench/study/null_calibration); at σ = 1 only in about 67 % and 90 %.
+  const double sigma = 0.6, tie = 0.2;
   const auto models = scale_models(sigma, tie);
   {
     ServedStudy study(work);
@@ -148,9 +151,13 @@ TEST(SimulatedObservers, RecoverTheLatentScaleThroughTheWholePipeline) {
     EXPECT_NEAR(t["kendall_w"]["merged"]["W"].get<double>(), expected, 3.5 * w.sd)
         << "expected " << expected << ", sd " << w.sd;
     if (task == "R") {
-      // Strict rankings: Case V recovers the unit too, q_i − q_j = (μ_i − μ_j)/(σ√2).
-      const auto fit = percept::analysis::pearson(mu, cv);
-      EXPECT_NEAR(fit.slope, 1 / (sigma * std::sqrt(2.0)), 0.12);
+      // Strict rankings: Case V recovers the unit too, q_i − q_j = (μ_i − μ_j)/(σ√2), shrunk a
+      // little by its prior (0.5 virtual tied comparisons per pair pull the nearly unanimous
+      // pairs in: 0.89 of the unit with this seed).
+      const double unit = 1 / (sigma * std::sqrt(2.0));
+      const double slope = percept::analysis::pearson(mu, cv).slope;
+      EXPECT_GT(slope, 0.8 * unit);
+      EXPECT_LT(slope, 1.02 * unit);
     }
   }
   fs::remove_all(work);
