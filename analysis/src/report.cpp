@@ -165,8 +165,10 @@ std::string figure_case_v(const json& t) {
   svg::Plot p(760, 60 + 22 * static_cast<double>(n), 150, 20, 28, 40);
   p.x_range(lo - 0.2, hi + 0.2);
   p.y_range(-0.5, static_cast<double>(n) - 0.5);
-  p.title("Thurstone Case V (JOD, " + std::to_string(cv["bootstrap"].get<std::size_t>()) +
-          " bootstrap samples, 95 % intervals)");
+  const std::size_t b = cv["bootstrap"].get<std::size_t>();
+  p.title(b > 0 ? "Thurstone Case V (JOD, " + std::to_string(b) +
+                      " bootstrap samples, 95 % intervals)"
+                : std::string("Thurstone Case V (JOD; no intervals: --bootstrap 0)"));
   p.x_axis("JOD (1 JOD = 75 % preference)", true);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = order[k];
