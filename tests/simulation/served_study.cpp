@@ -74,7 +74,8 @@ class ApiClient {
 
 // One simulated participant from consent to completion.
 std::size_t one_observer(unsigned short port, const std::map<std::string, ObserverModel>& models,
-                         const RunOptions& o) {
+                         const RunOptions& o, std::string& label_out,
+                         std::map<std::string, Ranking>& submitted) {
   ApiClient api(port);
   api.call(bhttp::verb::get, "/api/study", json(), 200);
   const json session =
@@ -83,6 +84,7 @@ std::size_t one_observer(unsigned short port, const std::map<std::string, Observ
   api.set_token(session["token"].get<std::string>());
   json state = api.call(bhttp::verb::get, "/api/state", json(), 200);
   const std::string label = state["participant"].get<std::string>();
+  label_out = label;
   std::mt19937_64 rng = observer_rng(o.seed, label);
   std::lognormal_distribution<double> duration(std::log(o.median_duration_s * 1000), 0.4);
   std::bernoulli_distribution coin(0.5);
@@ -106,6 +108,7 @@ std::size_t one_observer(unsigned short port, const std::map<std::string, Observ
       const Ranking r = rank_items(items, it == models.end() ? null_model : it->second,
                                    task["max_per_column"].get<std::size_t>(), rng);
       answer["ranking"] = r;
+      submitted[id] = r;
     } else if (type == "criteria_form") {
       // Criterion k is checked with probability 0.6, 0.45, 0.3, …: something to draw.
       json c = json::object();
@@ -184,12 +187,17 @@ RunStats ServedStudy::run_observers(const std::map<std::string, ObserverModel>& 
   std::atomic<std::size_t> next{0}, answers{0};
   std::mutex mutex;
   std::string failure;
+  std::map<std::string, std::map<std::string, Ranking>> submitted;
   std::vector<std::thread> threads;
   for (std::size_t t = 0; t < std::max<std::size_t>(1, o.threads); ++t)
     threads.emplace_back([&] {
       while (next++ < o.observers) {
         try {
-          answers += one_observer(port(), models, o);
+          std::string label;
+          std::map<std::string, Ranking> mine;
+          answers += one_observer(port(), models, o, label, mine);
+          std::lock_guard lock(mutex);
+          submitted[label] = std::move(mine);
         } catch (const std::exception& e) {
           std::lock_guard lock(mutex);
           if (failure.empty()) failure = e.what();
@@ -203,6 +211,7 @@ RunStats ServedStudy::run_observers(const std::map<std::string, ObserverModel>& 
   s.participants = o.observers;
   s.answers = answers;
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.submitted = std::move(submitted);
   return s;
 }
 

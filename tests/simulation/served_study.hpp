@@ -26,6 +26,8 @@ struct RunOptions {
 struct RunStats {
   std::size_t participants = 0, answers = 0;
   double seconds = 0;
+  // What each observer submitted: participant label → task id → ranking (to check the export).
+  std::map<std::string, std::map<std::string, Ranking>> submitted;
 };
 
 class ServedStudy {

@@ -113,6 +113,12 @@ TEST(SimulatedObservers, RecoverTheLatentScaleThroughTheWholePipeline) {
     // Nothing in the export can pass for a real participant.
     const auto participants = percept::analysis::read_responses(responses.string());
     ASSERT_EQ(participants.size(), 50u);
+    // The export holds exactly the rankings the observers sent, tied groups included.
+    for (const auto& p : participants) {
+      ASSERT_TRUE(stats.submitted.count(p.id)) << p.id;
+      ASSERT_EQ(p.trials.size(), 3u);
+      for (const auto& t : p.trials) EXPECT_EQ(t.ranking, stats.submitted.at(p.id).at(t.task));
+    }
     std::istringstream lines(slurp(responses));
     for (std::string line; std::getline(lines, line);) {
       const json p = json::parse(line);
