@@ -1,23 +1,23 @@
-# Browser tests (label browser): Debian chromium driven by playwright-core (npm ci), against a
-# server on an ephemeral loopback port with a synthetic study.
+# Browser tests (label browser): Debian chromium driven by playwright-core (npm ci), each a node
+# script <case>.test.mjs against a real `percept serve` on an ephemeral loopback port.
 find_program(NODE_EXECUTABLE node)
-if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
-  foreach(case column_ranking row_ranking touch)
-    add_test(NAME browser.${case}
-             COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${case}.test.mjs)
-    set_tests_properties(browser.${case} PROPERTIES
-      LABELS browser TIMEOUT 180
-      ENVIRONMENT "PERCEPT_EXECUTABLE=$<TARGET_FILE:percept>;PERCEPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  endforeach()
-else()
+if(NOT NODE_EXECUTABLE OR NOT EXISTS /usr/bin/chromium)
   message(STATUS "browser tests skipped: node or /usr/bin/chromium missing")
+  return()
 endif()
 
-# The whole path (issue #9): study build --preview, serve, two participants, export, analyze.
-if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
-  add_test(NAME browser.whole_path
-           COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/whole_path.test.mjs)
-  set_tests_properties(browser.whole_path PROPERTIES
-    LABELS "browser;gl" TIMEOUT 600
+function(percept_add_browser_test case timeout labels)
+  add_test(NAME browser.${case} COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${case}.test.mjs)
+  set_tests_properties(browser.${case} PROPERTIES
+    LABELS "${labels}" TIMEOUT ${timeout}
     ENVIRONMENT "PERCEPT_EXECUTABLE=$<TARGET_FILE:percept>;PERCEPT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-endif()
+endfunction()
+
+# The participant pages on a synthetic study.
+foreach(case column_ranking row_ranking touch)
+  percept_add_browser_test(${case} 180 browser)
+endforeach()
+# The analysis report as a reader sees it (analysis/, docs/analysis.md).
+percept_add_browser_test(report 120 browser)
+# The whole path (issue #9): study build --preview, serve, two participants, export, analyze.
+percept_add_browser_test(whole_path 600 "browser;gl")
