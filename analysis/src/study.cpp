@@ -234,10 +234,14 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
   json cors = json::array();
   for (std::size_t k = 0; k < metrics.names.size(); ++k) {
     std::vector<double> x, y;
-    std::vector<std::string> ids;
+    std::vector<std::string> ids, non_finite;
     for (std::size_t i = 0; i < n; ++i) {
       const auto it = metrics.values.find(t.items[i]);
-      if (it == metrics.values.end() || !std::isfinite(it->second[k])) continue;
+      if (it == metrics.values.end()) continue;
+      if (!std::isfinite(it->second[k])) {
+        if (!std::isnan(it->second[k])) non_finite.push_back(t.items[i]);
+        continue;
+      }
       x.push_back(it->second[k]);
       y.push_back(thesis.z[i]);
       ids.push_back(t.items[i]);
@@ -257,7 +261,11 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
     // The thesis draws Fig. 10.8 as the regression of the metric on z (z on the x axis).
     const auto inv = pearson(y, x);
     cj["metric_on_z"] = {{"slope", inv.slope}, {"intercept", inv.intercept}};
-    if (!r.warning.empty()) cj["warning"] = r.warning;
+    std::string warning = r.warning;
+    if (!non_finite.empty())
+      warning += (warning.empty() ? "" : "; ") + std::to_string(non_finite.size()) +
+                 " item(s) with an infinite value left out (e.g. '" + non_finite.front() + "')";
+    if (!warning.empty()) cj["warning"] = warning;
     cors.push_back(cj);
   }
   out["correlations"] = cors;
@@ -266,47 +274,81 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
 
 }  // namespace
 
+namespace {
+
+// One CSV record (RFC 4180: quoted cells may hold commas and doubled quotes), cells trimmed.
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    const char c = line[k];
+    if (quoted) {
+      if (c == '"' && k + 1 < line.size() && line[k + 1] == '"')
+        cells.back() += line[++k];
+      else if (c == '"')
+        quoted = false;
+      else
+        cells.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else if (c != '\r') {
+      cells.back() += c;
+    }
+  }
+  for (auto& cell : cells) {
+    const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+    cell = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
+  }
+  return cells;
+}
+
+// Columns that describe an item rather than measure it (`percept metric batch` writes `group`).
+bool descriptive_column(const std::string& name) {
+  return name == "group" || name == "label" || name == "kind";
+}
+
+}  // namespace
+
 MetricTable read_metrics_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw RuntimeError("cannot read '" + path + "'");
   MetricTable t;
+  std::vector<std::size_t> columns;  // the metric columns, in the header's order
+  std::size_t header_cells = 0, row = 0;
   std::string line;
-  std::size_t row = 0;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> cells;
-    std::string cur;
-    std::istringstream ss(s);
-    while (std::getline(ss, cur, ',')) {
-      while (!cur.empty() && (cur.back() == '\r' || cur.back() == ' ')) cur.pop_back();
-      while (!cur.empty() && cur.front() == ' ') cur.erase(cur.begin());
-      cells.push_back(cur);
-    }
-    if (!s.empty() && s.back() == ',') cells.emplace_back();
-    return cells;
-  };
   while (std::getline(in, line)) {
     ++row;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    auto cells = split(line);
-    if (t.names.empty()) {
-      if (cells.size() < 2) throw RuntimeError(path + ": the header needs item and a metric");
-      t.names.assign(cells.begin() + 1, cells.end());
+    const auto cells = split_csv(line);
+    if (header_cells == 0) {
+      header_cells = cells.size();
+      for (std::size_t c = 1; c < cells.size(); ++c)
+        if (!descriptive_column(cells[c])) {
+          columns.push_back(c);
+          t.names.push_back(cells[c]);
+        }
+      if (t.names.empty()) throw RuntimeError(path + ": the header needs item and a metric");
       continue;
     }
-    if (cells.size() != t.names.size() + 1)
+    if (cells.size() != header_cells)
       throw RuntimeError(path + ": row " + std::to_string(row) + " has " +
                          std::to_string(cells.size()) + " cells, the header has " +
-                         std::to_string(t.names.size() + 1));
+                         std::to_string(header_cells));
     std::vector<double> v(t.names.size(), std::nan(""));
-    for (std::size_t c = 1; c < cells.size(); ++c) {
-      if (cells[c].empty()) continue;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const std::string& cell = cells[columns[k]];
+      if (cell.empty()) continue;
+      // strtod reads inf, -inf and nan as batch spells them: kept non-finite, so that the
+      // correlation leaves those items out and says so.
       char* end = nullptr;
-      const double x = std::strtod(cells[c].c_str(), &end);
-      if (end != cells[c].c_str() + cells[c].size() || !std::isfinite(x))
+      const double x = std::strtod(cell.c_str(), &end);
+      if (end != cell.c_str() + cell.size())
         throw RuntimeError(path + ": row " + std::to_string(row) + ", column " +
-                           std::to_string(c + 1) + " (" + t.names[c - 1] +
-                           ") is not a finite number ('" + cells[c] + "')");
-      v[c - 1] = x;
+                           std::to_string(columns[k] + 1) + " (" + t.names[k] +
+                           ") is not a number ('" + cell + "')");
+      v[k] = x;
     }
     t.values[cells[0]] = v;
   }

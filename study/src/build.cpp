@@ -106,26 +106,10 @@ void build_rendered(const StudyConfig& config, const BuildOptions& options, Buil
   }
 }
 
-// metrics.csv as `percept analyze --metrics` reads it: item, then one column per metric.
+// metrics.csv exactly as `percept metric batch` writes it (`percept analyze --metrics` reads it).
 void write_metrics(const fs::path& manifest, const std::vector<std::string>& names,
                    unsigned threads, const fs::path& out) {
-  const auto table = metrics::run_batch(metrics::read_pair_items(manifest), names, threads);
-  std::string csv = "item";
-  for (const auto& m : table.metrics) csv += "," + m;
-  csv += "\n";
-  char number[32];
-  for (std::size_t i = 0; i < table.items.size(); ++i) {
-    csv += table.items[i].id;
-    for (double v : table.values[i]) {
-      csv += ",";
-      if (std::isfinite(v)) {
-        std::snprintf(number, sizeof number, "%.17g", v);
-        csv += number;
-      }  // missing: an empty cell
-    }
-    csv += "\n";
-  }
-  write_text(out, csv);
+  metrics::write_csv(out, metrics::run_batch(metrics::read_pair_items(manifest), names, threads));
 }
 
 void build_fractalization(const StudyConfig& config, const BuildOptions& options,

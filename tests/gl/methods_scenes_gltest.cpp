@@ -29,6 +29,7 @@ TEST(Methods, RenderEveryShippedSceneWithoutGlErrors) {
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(PERCEPT_SOURCE_DIR) + "/stimuli_configs")) {
     if (entry.path().extension() != ".json") continue;
+    const auto text = entry.path().filename().string();
     std::ifstream in(entry.path());
     const auto format = nlohmann::json::parse(in, nullptr, true, true).value("format", "");
     if (format != "percept-scene/1") continue;  // study configs, not scenes

@@ -234,7 +234,7 @@ TEST_F(StudyBuildGLTest, FractalizationStudyWithMetrics) {
   std::ifstream csv(dir_ / "frac/metrics.csv");
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_EQ(header, "item,ace,ssim");
+  EXPECT_EQ(header, "id,group,ace,ssim");  // as `percept metric batch` writes it
   int rows = 0;
   while (std::getline(csv, line)) rows += !line.empty();
   EXPECT_EQ(rows, 20);

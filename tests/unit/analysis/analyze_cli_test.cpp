@@ -124,6 +124,42 @@ TEST_F(AnalyzeCli, WritesResultsTablesAndReport) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "task,set,judges,W,W_uncorrected,chi2,df,p,log10_p");
 }
 
+TEST_F(AnalyzeCli, ReadsTheCsvThatMetricBatchWrites) {
+  // `percept metric batch` writes id,group,<metrics>: the group column is skipped, quoted cells
+  // (RFC 4180) are read, and an infinite value (PSNR of an identical pair) leaves its item out
+  // of that metric's correlation with a warning.
+  fs::create_directories(dir_);
+  std::ifstream in(study("metrics.csv"));
+  std::ofstream out(dir_ / "batch.csv");
+  std::string line;
+  std::getline(in, line);
+  out << "id,group," << line.substr(line.find(',') + 1) << "\n";
+  bool first = true;
+  while (std::getline(in, line)) {
+    const auto comma = line.find(',');
+    std::string rest = line.substr(comma + 1);
+    if (first) rest = rest.substr(0, rest.find(',')) + ",inf";  // ace kept, psnr infinite
+    out << line.substr(0, comma) << ",\"a, \"\"quoted\"\" group\"," << rest << "\n";
+    first = false;
+  }
+  out.close();
+  auto analyze = [&](const std::string& csv, const std::string& sub) {
+    const auto r = run_percept({"analyze", study("responses.jsonl"), "--out", (dir_ / sub).string(),
+                                "--metrics", csv, "--bootstrap", "0"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json::parse(slurp(dir_ / sub / "results.json"));
+  };
+  const json plain = analyze(study("metrics.csv"), "plain");
+  const json batch = analyze((dir_ / "batch.csv").string(), "batch");
+  EXPECT_EQ(batch["metrics"], plain["metrics"]);
+  const json& a = plain["tasks"][0]["correlations"];
+  const json& b = batch["tasks"][0]["correlations"];
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[0]["r"], a[0]["r"]);  // ace: the same numbers
+  EXPECT_EQ(b[1]["n"].get<int>(), a[1]["n"].get<int>() - 1);
+  EXPECT_NE(b[1]["warning"].get<std::string>().find("infinite"), std::string::npos);
+}
+
 TEST_F(AnalyzeCli, SignedRankGroupsAndHolm) {
   const auto r = run_percept({"analyze", study("responses.jsonl"), "--out", dir_.string(),
                               "--pair-test", "signed-rank", "--holm", "--bootstrap", "0", "-q"});

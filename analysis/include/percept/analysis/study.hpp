@@ -14,7 +14,9 @@
 
 namespace percept::analysis {
 
-// metrics.csv: a header `item,<metric>,...`; one row per item id; empty cells are missing.
+// metrics.csv: a header `item,<metric>,...` (or `id,group,<metric>,...` as `percept metric
+// batch` writes it: group, label and kind columns are skipped); one row per item id; RFC 4180
+// quoting; empty and nan cells are missing, inf cells are left out of correlations with a warning.
 struct MetricTable {
   std::vector<std::string> names;
   std::map<std::string, std::vector<double>> values;  // item → one value per metric (NaN missing)
