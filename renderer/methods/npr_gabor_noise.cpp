@@ -97,6 +97,9 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
         SurfacePoint p;
         p.x = (c.x() / c.w() * 0.5 + 0.5) * scene.width;
         p.y = scene.height - (c.y() / c.w() * 0.5 + 0.5) * scene.height;
+        // A kernel whose own pixel is off screen never passes its visibility test: keep none
+        // (a huge triangle mostly off screen would otherwise hold millions of dead points).
+        if (!(p.x >= 0 && p.y >= 0 && p.x < scene.width && p.y < scene.height)) continue;
         p.depth = c.w();
         p.object = static_cast<std::uint32_t>(o + 1);
         p.triangle = tri;
