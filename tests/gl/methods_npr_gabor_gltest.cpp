@@ -109,12 +109,23 @@ TEST(NprGabor, NoJumpAtPowerOfTwoCrossings) {
     }
     previous = n;
   }
-  // N of one grid triangle at each distance, from the scene's own points (the count is 2M).
+  // N of one grid triangle at each distance, from the scene's own points (the count is 2M): the
+  // triangle under the image centre, which stays whole on screen as the plane recedes (only
+  // kernels on screen are kept).
+  std::uint32_t probe = 0;
+  {
+    const Scene scene = plane_at(z.front());
+    double best = 1e300;
+    for (const auto& p : npr_gabor_points(scene, 0, s, 9)) {
+      const double d = std::hypot(p.x - scene.width / 2.0, p.y - scene.height / 2.0);
+      if (d < best) best = d, probe = p.triangle;
+    }
+  }
   auto m_at = [&](double zz) {
     Scene scene = plane_at(zz);
     const auto points = npr_gabor_points(scene, 0, s, 9);
     std::uint64_t count = 0;
-    for (const auto& p : points) count += p.triangle == 0 ? 1 : 0;
+    for (const auto& p : points) count += p.triangle == probe ? 1 : 0;
     return count;
   };
   double crossing = 0, inside = 0;
