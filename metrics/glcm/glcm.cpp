@@ -5,6 +5,7 @@
 #include <map>
 #include <string>
 
+#include "../common/huge_pages.hpp"
 #include "../common/parallel.hpp"
 #include "percept/core/errors.hpp"
 
@@ -189,7 +190,7 @@ std::vector<std::uint16_t> quantise(const LumaImage& image, int levels) {
   check_levels(levels);
   const double scale = levels / image.range();
   const double top = levels - 1;
-  std::vector<std::uint16_t> q(image.pixels.size());
+  auto q = detail::huge_page_vector<std::uint16_t>(image.pixels.size());
   // floor(v·scale) clamped to [0, G−1]: clamping first makes the conversion a truncation of a
   // non-negative value, which is the floor (and vectorises).
   constexpr std::size_t chunk = 1 << 16;
