@@ -12,14 +12,6 @@
 namespace percept::metrics {
 namespace {
 
-std::string number_cell(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 std::string text_cell(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string quoted = "\"";
@@ -28,6 +20,14 @@ std::string text_cell(const std::string& s) {
 }
 
 }  // namespace
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
 
 BatchTable run_batch(const std::vector<PairItem>& items, const std::vector<std::string>& metrics,
                      unsigned threads) {
@@ -69,7 +69,7 @@ void write_csv(const std::filesystem::path& file, const BatchTable& table) {
   out << '\n';
   for (std::size_t i = 0; i < table.items.size(); ++i) {
     out << text_cell(table.items[i].id) << ',' << text_cell(table.items[i].group);
-    for (double v : table.values[i]) out << ',' << number_cell(v);
+    for (double v : table.values[i]) out << ',' << format_number(v);
     out << '\n';
   }
   if (!out.flush()) throw RuntimeError("cannot write '" + file.string() + "'");

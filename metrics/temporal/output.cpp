@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "percept/core/errors.hpp"
+#include "percept/metrics/batch.hpp"
 #include "percept/metrics/temporal.hpp"
 #include "report_svg.hpp"
 
@@ -11,14 +12,6 @@ namespace fs = std::filesystem;
 
 namespace percept::metrics::temporal {
 namespace {
-
-std::string num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 nlohmann::json jnum(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
@@ -48,12 +41,14 @@ void write_outputs(const fs::path& dir, const std::vector<StimulusMeasures>& all
     for (const auto& s : all)
       for (const auto& f : s.per_frame)
         csv << csv_cell(s.id) << ',' << csv_cell(s.group) << ',' << f.frame << ','
-            << num(f.coherence) << ',' << num(f.coherence_normal) << ',' << num(f.epe_px) << ','
-            << num(f.motion_px) << ',' << num(f.residual) << ',' << num(f.continuous) << ','
-            << f.pops << ',' << num(f.has_flat ? f.flat.scale : NAN) << ','
-            << num(f.has_flat ? f.flat.orientation : NAN) << ','
-            << num(f.has_flat ? f.flat.anisotropy : NAN) << ','
-            << num(f.has_flat ? f.flat.ace : NAN) << ',' << num(f.flow_seconds) << '\n';
+            << format_number(f.coherence) << ',' << format_number(f.coherence_normal) << ','
+            << format_number(f.epe_px) << ',' << format_number(f.motion_px) << ','
+            << format_number(f.residual) << ',' << format_number(f.continuous) << ',' << f.pops
+            << ',' << format_number(f.has_flat ? f.flat.scale : NAN) << ','
+            << format_number(f.has_flat ? f.flat.orientation : NAN) << ','
+            << format_number(f.has_flat ? f.flat.anisotropy : NAN) << ','
+            << format_number(f.has_flat ? f.flat.ace : NAN) << ',' << format_number(f.flow_seconds)
+            << '\n';
   }
   {
     auto csv = open(dir / "stimuli.csv");
@@ -62,11 +57,12 @@ void write_outputs(const fs::path& dir, const std::vector<StimulusMeasures>& all
            "flat_orientation,flat_anisotropy,flat_ace,flow,flow_seconds\n";
     for (const auto& s : all)
       csv << csv_cell(s.id) << ',' << csv_cell(s.group) << ',' << s.frames << ','
-          << num(s.coherence) << ',' << num(s.coherence_normal) << ',' << num(s.epe_px) << ','
-          << num(s.motion_px) << ',' << num(s.residual) << ',' << num(s.continuous) << ',' << s.pops
-          << ',' << num(s.flat_scale) << ',' << num(s.flat_orientation) << ','
-          << num(s.flat_anisotropy) << ',' << num(s.flat_ace) << ',' << s.flow << ','
-          << num(s.flow_seconds) << '\n';
+          << format_number(s.coherence) << ',' << format_number(s.coherence_normal) << ','
+          << format_number(s.epe_px) << ',' << format_number(s.motion_px) << ','
+          << format_number(s.residual) << ',' << format_number(s.continuous) << ',' << s.pops << ','
+          << format_number(s.flat_scale) << ',' << format_number(s.flat_orientation) << ','
+          << format_number(s.flat_anisotropy) << ',' << format_number(s.flat_ace) << ',' << s.flow
+          << ',' << format_number(s.flow_seconds) << '\n';
   }
   nlohmann::json j = {{"format", "percept-temporal/1"},
                       {"options",

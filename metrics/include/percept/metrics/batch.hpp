@@ -28,8 +28,12 @@ struct BatchTable {
 BatchTable run_batch(const std::vector<PairItem>& items, const std::vector<std::string>& metrics,
                      unsigned threads = 0);
 
-// CSV: header "id,group,<metric>...", numbers with 17 significant digits, inf/-inf/nan spelled
-// so; cells with a comma, quote or newline are quoted.
+// A number as every metrics output prints it: 17 significant digits (round-trip), non-finite
+// values spelled inf, -inf, nan (what strtod reads back).
+std::string format_number(double v);
+
+// CSV: header "id,group,<metric>...", numbers by format_number; cells with a comma, quote or
+// newline are quoted.
 void write_csv(const std::filesystem::path& file, const BatchTable& table);
 
 }  // namespace percept::metrics
