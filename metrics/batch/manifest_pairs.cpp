@@ -1,3 +1,4 @@
+#include "../common/manifest.hpp"
 #include "percept/core/config.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/metrics/batch.hpp"
@@ -15,14 +16,10 @@ std::filesystem::path file_role(config::Node& files, const std::string& role,
 }  // namespace
 
 std::vector<PairItem> read_pair_items(const std::filesystem::path& manifest) {
-  auto doc = config::Document::load_file(manifest);
+  const auto doc = open_manifest(manifest);
   auto root = doc.root();
-  const std::string format = root.string("format");
-  if (format != "percept-manifest/1")
-    root.fail_at("format", "expected \"percept-manifest/1\", got \"" + format + "\"");
   const auto folder = manifest.parent_path();
   std::vector<PairItem> items;
-  // Readers ignore keys they do not know (docs/formats.md), so no finish() here.
   for (auto item : root.array("items")) {
     if (item.string("kind") != "pair") continue;
     PairItem pair;

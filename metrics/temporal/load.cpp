@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 
+#include "../common/manifest.hpp"
 #include "percept/core/config.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/metrics/image_io.hpp"
@@ -108,11 +109,8 @@ Sequence load_frames(const fs::path& frames, const fs::path& buffers, bool loop)
 }
 
 std::vector<Sequence> load_manifest(const fs::path& manifest) {
-  auto doc = config::Document::load_file(manifest);
+  const auto doc = open_manifest(manifest);
   auto root = doc.root();
-  const std::string format = root.string("format");
-  if (format != "percept-manifest/1")
-    root.fail_at("format", "expected \"percept-manifest/1\", got \"" + format + "\"");
   const auto folder = manifest.parent_path();
   std::vector<Sequence> out;
   for (auto item : root.array("items")) {
