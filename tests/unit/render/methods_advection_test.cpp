@@ -27,8 +27,10 @@ struct Fixture {
   }
 };
 
-// A full-screen object translating by (vx, vy) pixels per frame.
-MotionSource translation(double vx, double vy) {
+// A full-screen object, the same in every frame, whose motion at each pixel is set by
+// `per_pixel(x, y, prev, next)` (each three floats: motion x, y and the visibility mask).
+template <class PerPixel>
+MotionSource full_screen(PerPixel per_pixel) {
   return [=](int) {
     GBufferImages g;
     g.width = W;
@@ -40,16 +42,23 @@ MotionSource translation(double vx, double vy) {
     for (int y = 0; y < H; ++y)
       for (int x = 0; x < W; ++x) {
         const auto i = g.index(x, y);
-        const double px = x + 0.5 - vx, py = y + 0.5 - vy, nx = x + 0.5 + vx, ny = y + 0.5 + vy;
-        g.motion_prev[3 * i] = static_cast<float>(-vx);
-        g.motion_prev[3 * i + 1] = static_cast<float>(-vy);
-        g.motion_prev[3 * i + 2] = px >= 0 && py >= 0 && px < W && py < H ? 1.0f : 0.0f;
-        g.motion_next[3 * i] = static_cast<float>(vx);
-        g.motion_next[3 * i + 1] = static_cast<float>(vy);
-        g.motion_next[3 * i + 2] = nx >= 0 && ny >= 0 && nx < W && ny < H ? 1.0f : 0.0f;
+        per_pixel(x, y, &g.motion_prev[3 * i], &g.motion_next[3 * i]);
       }
     return g;
   };
+}
+
+// A full-screen object translating by (vx, vy) pixels per frame.
+MotionSource translation(double vx, double vy) {
+  return full_screen([=](int x, int y, float* prev, float* next) {
+    const double px = x + 0.5 - vx, py = y + 0.5 - vy, nx = x + 0.5 + vx, ny = y + 0.5 + vy;
+    prev[0] = static_cast<float>(-vx);
+    prev[1] = static_cast<float>(-vy);
+    prev[2] = px >= 0 && py >= 0 && px < W && py < H ? 1.0f : 0.0f;
+    next[0] = static_cast<float>(vx);
+    next[1] = static_cast<float>(vy);
+    next[2] = nx >= 0 && ny >= 0 && nx < W && ny < H ? 1.0f : 0.0f;
+  });
 }
 
 // The tile as advection reads it at image position (x, y): y down, the tile read y up like the
@@ -157,27 +166,15 @@ TEST(Advection, DistortionWeightingLeavesRigidMotionAlone) {
 // A zoom about the image centre (s per frame) with a disoccluded strip: distortion, restarts
 // and both layers' validity all take part.
 MotionSource zoom(double s) {
-  return [=](int) {
-    GBufferImages g;
-    g.width = W;
-    g.height = H;
-    const auto n = static_cast<std::size_t>(W * H);
-    g.object_id.assign(n, 1);
-    g.motion_prev.resize(3 * n);
-    g.motion_next.resize(3 * n);
-    for (int y = 0; y < H; ++y)
-      for (int x = 0; x < W; ++x) {
-        const auto i = g.index(x, y);
-        const double dx = x + 0.5 - W / 2.0, dy = y + 0.5 - H / 2.0;
-        g.motion_prev[3 * i] = static_cast<float>(dx / s - dx);
-        g.motion_prev[3 * i + 1] = static_cast<float>(dy / s - dy);
-        g.motion_prev[3 * i + 2] = x < 6 ? 0.0f : 1.0f;
-        g.motion_next[3 * i] = static_cast<float>(dx * s - dx);
-        g.motion_next[3 * i + 1] = static_cast<float>(dy * s - dy);
-        g.motion_next[3 * i + 2] = 1.0f;
-      }
-    return g;
-  };
+  return full_screen([=](int x, int y, float* prev, float* next) {
+    const double dx = x + 0.5 - W / 2.0, dy = y + 0.5 - H / 2.0;
+    prev[0] = static_cast<float>(dx / s - dx);
+    prev[1] = static_cast<float>(dy / s - dy);
+    prev[2] = x < 6 ? 0.0f : 1.0f;
+    next[0] = static_cast<float>(dx * s - dx);
+    next[1] = static_cast<float>(dy * s - dy);
+    next[2] = 1.0f;
+  });
 }
 
 // FNV-1a of the bytes of every frame.
