@@ -5,6 +5,8 @@ add_library(percept_metrics
   io/read_luma.cpp
   glcm/displacements.cpp
   glcm/glcm.cpp
+  glcm/count_two.cpp
+  glcm/pair_range.cpp
   glcm/haralick.cpp
   glcm/ace.cpp
   iqa/plane.cpp

@@ -5,8 +5,9 @@
 #include <map>
 #include <string>
 
-#include "../common/huge_pages.hpp"
 #include "../common/parallel.hpp"
+#include "count_two.hpp"
+#include "pair_range.hpp"
 #include "percept/core/errors.hpp"
 
 namespace percept::metrics {
@@ -30,32 +31,18 @@ void check_memory(int levels, std::size_t matrices) {
                      " GiB (more than 4 GiB); use fewer gray levels");
 }
 
-// The pixel pairs of one displacement: reference pixels x in [x0, x1), y in [y0, y1).
-struct PairRange {
-  int x0, x1, y0, y1;
-  std::uint64_t count() const {
-    return static_cast<std::uint64_t>(x1 - x0) * static_cast<std::uint64_t>(y1 - y0);
-  }
-};
+using detail::pair_range;
 
-PairRange pair_range(int width, int height, Displacement d) {
-  PairRange r{std::max(0, -d.dx), std::min(width, width - d.dx), std::max(0, -d.dy),
-              std::min(height, height - d.dy)};
-  if (r.x1 <= r.x0 || r.y1 <= r.y0)
-    throw UsageError("the displacement (dx = " + std::to_string(d.dx) +
-                     ", dy = " + std::to_string(d.dy) + ") leaves no pixel pair inside a " +
-                     std::to_string(width) + "×" + std::to_string(height) + " image");
-  return r;
-}
-
-// One unit of work: the displacements of one image that share a row offset dy. All of them
-// read the same two rows, so each reference pixel is loaded once and increments K different
-// matrices in turn; consecutive increments of one matrix are K apart, which hides the
-// store-to-load latency that runs of equal pairs (flat regions) would otherwise expose.
+// One unit of work. Up to G = 32: two displacements of one image counted through their triple
+// table (count_two.cpp). Above: the displacements of one image that share a row offset dy;
+// all of them read the same two rows, so each reference pixel is loaded once and increments K
+// different matrices in turn; consecutive increments of one matrix are K apart, which hides
+// the store-to-load latency that runs of equal pairs (flat regions) would otherwise expose.
 struct Task {
   std::size_t image;
   int dy;
   std::vector<std::size_t> members;  // indices into the displacement list
+  bool as_triples = false;           // members are the two displacements of count_two
 };
 
 // The thesis set's inner loop with compile-time G and K: matrices lie one after another, the
@@ -92,18 +79,8 @@ bool fused(const std::uint32_t* ra, const std::uint16_t* b, int xa, int xb, int 
     if (d[k].dx != d[0].dx + static_cast<int>(k)) return false;
   const std::uint16_t* n = b + d[0].dx;
   const int k_count = static_cast<int>(d.size());
-  switch (levels) {
-    case 8:
-      return fused_levels<8>(ra, n, xa, xb, k_count, local);
-    case 16:
-      return fused_levels<16>(ra, n, xa, xb, k_count, local);
-    case 32:
-      return fused_levels<32>(ra, n, xa, xb, k_count, local);
-    case 64:
-      return fused_levels<64>(ra, n, xa, xb, k_count, local);
-    default:
-      return false;
-  }
+  // G ≤ 32 goes through count_two; G = 64 is the common choice above it.
+  return levels == 64 && fused_levels<64>(ra, n, xa, xb, k_count, local);
 }
 
 template <class Counter>
@@ -186,11 +163,11 @@ std::vector<double> Glcm::normalised() const {
   return p;
 }
 
-std::vector<std::uint16_t> quantise(const LumaImage& image, int levels) {
+GrayLevels quantise(const LumaImage& image, int levels) {
   check_levels(levels);
   const double scale = levels / image.range();
   const double top = levels - 1;
-  auto q = detail::huge_page_vector<std::uint16_t>(image.pixels.size());
+  GrayLevels q(image.pixels.size());  // first written (and touched) by the threads below
   // floor(v·scale) clamped to [0, G−1]: clamping first makes the conversion a truncation of a
   // non-negative value, which is the floor (and vectorises).
   constexpr std::size_t chunk = 1 << 16;
@@ -215,15 +192,28 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
     if (!img.levels || img.levels->size() != static_cast<std::size_t>(img.width) * img.height)
       throw UsageError("the quantised image does not hold width × height values");
     out[i].resize(displacements.size());
-    std::map<int, std::vector<std::size_t>> by_dy;
+    std::vector<std::size_t> order;
     for (std::size_t k = 0; k < displacements.size(); ++k) {
       const auto r = pair_range(img.width, img.height, displacements[k]);  // fail before work
       out[i][k].levels = levels;
       out[i][k].pairs = r.count();
       out[i][k].counts.assign(cells, 0);
-      by_dy[displacements[k].dy].push_back(k);
+      order.push_back(k);
     }
-    // At most 9 matrices per task keeps a task's counters in L1/L2 for G = 32.
+    if (levels <= detail::kMaxTripleLevels) {
+      // Neighbours in (dy, dx) order share most of their rows and columns.
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        const auto &da = displacements[a], &db = displacements[b];
+        return da.dy != db.dy ? da.dy < db.dy : da.dx < db.dx;
+      });
+      for (std::size_t s = 0; s + 1 < order.size(); s += 2)
+        tasks.push_back({i, 0, {order[s], order[s + 1]}, true});
+      if (order.size() % 2) tasks.push_back({i, displacements[order.back()].dy, {order.back()}});
+      continue;
+    }
+    std::map<int, std::vector<std::size_t>> by_dy;
+    for (std::size_t k : order) by_dy[displacements[k].dy].push_back(k);
+    // At most 9 matrices per task keeps a task's counters in L1/L2 for G = 64.
     for (auto& [dy, members] : by_dy)
       for (std::size_t s = 0; s < members.size(); s += 9)
         tasks.push_back(
@@ -239,7 +229,12 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
   detail::parallel_for(tasks.size(), threads, [&](std::size_t t) {
     const auto& task = tasks[t];
     const auto& img = images[task.image];
-    if (levels <= 64 && img.width <= 65535)
+    if (task.as_triples) {
+      auto& set = out[task.image];
+      detail::count_two(img.levels->data(), img.width, img.height, levels,
+                        displacements[task.members[0]], displacements[task.members[1]],
+                        set[task.members[0]].counts.data(), set[task.members[1]].counts.data());
+    } else if (levels <= 64 && img.width <= 65535)
       count_family<std::uint16_t>(img.levels->data(), img.width, img.height, levels, displacements,
                                   task, out[task.image]);
     else
@@ -252,9 +247,9 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
   return out;
 }
 
-std::vector<Glcm> glcm_set(const std::vector<std::uint16_t>& quantised, int width, int height,
-                           int levels, const std::vector<Displacement>& displacements,
-                           bool symmetric, unsigned threads) {
+std::vector<Glcm> glcm_set(const GrayLevels& quantised, int width, int height, int levels,
+                           const std::vector<Displacement>& displacements, bool symmetric,
+                           unsigned threads) {
   return glcm_sets({{&quantised, width, height}}, levels, displacements, symmetric, threads)[0];
 }
 

@@ -28,7 +28,7 @@ cv::Mat erode_px(const cv::Mat& mask, int px) {
 }
 
 std::vector<std::vector<double>> block_glcms(const cv::Mat& image, cv::Rect r, const Options& o) {
-  std::vector<std::uint16_t> q(static_cast<std::size_t>(r.area()));
+  GrayLevels q(static_cast<std::size_t>(r.area()));
   for (int y = 0; y < r.height; ++y)
     for (int x = 0; x < r.width; ++x) {
       const double v = image.at<float>(r.y + y, r.x + x);

@@ -71,10 +71,10 @@ TEST(Glcm, NegativeDisplacementIsTheTranspose) {
 
 TEST(Glcm, QuantisationOf16BitAndFloatImages) {
   const auto img16 = make_luma(4, 1, {0, 4095, 4096, 65535}, 16);
-  EXPECT_EQ(quantise(img16, 16), (std::vector<std::uint16_t>{0, 0, 1, 15}));
+  EXPECT_EQ(quantise(img16, 16), (GrayLevels{0, 0, 1, 15}));
   // Float images: q = floor(v·G), values outside [0, 1) clamp to the end levels.
   const auto f = make_luma(5, 1, {-0.5, 0.0, 0.49, 0.999, 1.0}, 0);
-  EXPECT_EQ(quantise(f, 4), (std::vector<std::uint16_t>{0, 0, 1, 3, 3}));
+  EXPECT_EQ(quantise(f, 4), (GrayLevels{0, 0, 1, 3, 3}));
   EXPECT_THROW(quantise(f, 1), percept::UsageError);
   EXPECT_THROW(quantise(f, 65537), percept::UsageError);
 }
@@ -108,8 +108,7 @@ TEST(Glcm, SetMatchesSingleMatricesForAnyThreadCount) {
 }
 
 // Straight from the definition: every reference pixel whose neighbour is inside.
-std::vector<std::uint64_t> naive_counts(const std::vector<std::uint16_t>& q, int w, int h, int g,
-                                        Displacement d) {
+std::vector<std::uint64_t> naive_counts(const GrayLevels& q, int w, int h, int g, Displacement d) {
   std::vector<std::uint64_t> c(static_cast<std::size_t>(g) * g, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -120,10 +119,11 @@ std::vector<std::uint64_t> naive_counts(const std::vector<std::uint16_t>& q, int
   return c;
 }
 
-// The fused kernels (G = 8, 16, 32, 64 with runs of consecutive dx), the generic loop and the
-// 32-bit counters must all equal the definition for any set (duplicates, odd counts,
-// displacements as large as the image, the border columns counted member by member) and
-// thread count.
+// Every counting path must equal the definition for any set (duplicates, odd counts,
+// displacements as large as the image) and thread count: the triple tables of count_two
+// (G ≤ 32, two displacements a pass, their border pixels counted one by one, the odd one out
+// alone), the fused kernels (G = 64 with runs of consecutive dx), the generic loop and the
+// 32-bit counters (G > 64).
 TEST(Glcm, EveryKernelMatchesTheDefinition) {
   std::vector<Displacement> odd = {{1, 0},  {0, 1}, {-5, 2}, {3, 3},  {3, 3},
                                    {-1, 4}, {6, 0}, {0, 9},  {-7, 1}, {2, -3}};
@@ -143,13 +143,18 @@ TEST(Glcm, EveryKernelMatchesTheDefinition) {
       }
 }
 
-// 16-bit counters flush every ⌊65535 / width⌋ rows: a flat image puts every pair in one cell.
+// A flat image puts every pair in one cell: the 8-bit triple counters wrap (G ≤ 32, decoded
+// from bit fields also when G is not a power of two) and the 16-bit counters of G = 64 flush
+// every ⌊65535 / width⌋ rows.
 TEST(Glcm, CountersDoNotOverflowOnFlatImages) {
   const int w = 700, h = 400;
   const auto flat = make_luma(w, h, std::vector<double>(static_cast<std::size_t>(w) * h, 77.0));
-  const auto set = glcm_set(quantise(flat, 32), w, h, 32, thesis_displacements(4, 4), false, 2);
-  for (const auto& m : set) {
-    EXPECT_EQ(m.counts[9 * 32 + 9], m.pairs);
+  for (int g : {2, 20, 32, 64}) {
+    const std::size_t level = static_cast<std::size_t>(77 * g / 256);
+    const auto set = glcm_set(quantise(flat, g), w, h, g, thesis_displacements(4, 4), false, 2);
+    for (const auto& m : set) {
+      EXPECT_EQ(m.counts[level * g + level], m.pairs) << "G " << g;
+    }
   }
 }
 

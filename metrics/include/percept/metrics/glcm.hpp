@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "percept/metrics/large_buffer.hpp"
 #include "percept/metrics/luma_image.hpp"
 
 namespace percept::metrics {
@@ -17,9 +18,12 @@ struct Displacement {
 // (the T_NGLC of Copeland et al.), ordered by dy then dx.
 std::vector<Displacement> thesis_displacements(int tnx, int tny);
 
+// A quantised image, row by row (values < G).
+using GrayLevels = std::vector<std::uint16_t, LargeBufferAllocator<std::uint16_t>>;
+
 // Gray levels q = floor(v·G / range) clamped to [0, G-1] (float images: values < 0 or >= 1
 // fall in the end levels). G must be in [2, 65536].
-std::vector<std::uint16_t> quantise(const LumaImage& image, int levels);
+GrayLevels quantise(const LumaImage& image, int levels);
 
 struct Glcm {
   int levels = 0;
@@ -36,13 +40,13 @@ Glcm glcm(const LumaImage& image, int levels, Displacement d, bool symmetric = f
 
 // The same from an already quantised image (values < levels), for many displacements at once;
 // runs in parallel over displacements on `threads` threads (0 = all cores).
-std::vector<Glcm> glcm_set(const std::vector<std::uint16_t>& quantised, int width, int height,
-                           int levels, const std::vector<Displacement>& displacements,
-                           bool symmetric = false, unsigned threads = 0);
+std::vector<Glcm> glcm_set(const GrayLevels& quantised, int width, int height, int levels,
+                           const std::vector<Displacement>& displacements, bool symmetric = false,
+                           unsigned threads = 0);
 
 // Several images at once (ACE: original and distorted), sharing the threads: result[image][k].
 struct QuantisedImage {
-  const std::vector<std::uint16_t>* levels;  // width × height values < G
+  const GrayLevels* levels;  // width × height values < G
   int width = 0;
   int height = 0;
 };
