@@ -5,7 +5,8 @@ add_library(percept_metrics
   io/read_luma.cpp
   glcm/displacements.cpp
   glcm/glcm.cpp
-  glcm/count_two.cpp
+  glcm/triple_pass.cpp
+  glcm/pass_plan.cpp
   glcm/pair_range.cpp
   glcm/haralick.cpp
   glcm/ace.cpp

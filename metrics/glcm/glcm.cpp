@@ -6,9 +6,10 @@
 #include <string>
 
 #include "../common/parallel.hpp"
-#include "count_two.hpp"
 #include "pair_range.hpp"
+#include "pass_plan.hpp"
 #include "percept/core/errors.hpp"
+#include "triple_pass.hpp"
 
 namespace percept::metrics {
 namespace {
@@ -33,8 +34,8 @@ void check_memory(int levels, std::size_t matrices) {
 
 using detail::pair_range;
 
-// One unit of work. Up to G = 32: two displacements of one image counted through their triple
-// table (count_two.cpp). Above: the displacements of one image that share a row offset dy;
+// One unit of work. Up to G = 32: one pass of pass_plan.hpp over one image, through a triple
+// table (triple_pass.cpp). Above: the displacements of one image that share a row offset dy;
 // all of them read the same two rows, so each reference pixel is loaded once and increments K
 // different matrices in turn; consecutive increments of one matrix are K apart, which hides
 // the store-to-load latency that runs of equal pairs (flat regions) would otherwise expose.
@@ -42,7 +43,7 @@ struct Task {
   std::size_t image;
   int dy;
   std::vector<std::size_t> members;  // indices into the displacement list
-  bool as_triples = false;           // members are the two displacements of count_two
+  bool triple_pass = false;          // members: first[, second[, between]] of a detail::Pass
 };
 
 // The thesis set's inner loop with compile-time G and K: matrices lie one after another, the
@@ -79,7 +80,7 @@ bool fused(const std::uint32_t* ra, const std::uint16_t* b, int xa, int xb, int 
     if (d[k].dx != d[0].dx + static_cast<int>(k)) return false;
   const std::uint16_t* n = b + d[0].dx;
   const int k_count = static_cast<int>(d.size());
-  // G ≤ 32 goes through count_two; G = 64 is the common choice above it.
+  // G ≤ 32 goes through triple passes; G = 64 is the common choice above it.
   return levels == 64 && fused_levels<64>(ra, n, xa, xb, k_count, local);
 }
 
@@ -187,6 +188,8 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
   const std::size_t cells = static_cast<std::size_t>(levels) * levels;
   std::vector<std::vector<Glcm>> out(images.size());
   std::vector<Task> tasks;
+  const auto plan = levels <= detail::kMaxTripleLevels ? detail::plan_passes(displacements)
+                                                       : std::vector<detail::Pass>{};
   for (std::size_t i = 0; i < images.size(); ++i) {
     const auto& img = images[i];
     if (!img.levels || img.levels->size() != static_cast<std::size_t>(img.width) * img.height)
@@ -201,14 +204,14 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
       order.push_back(k);
     }
     if (levels <= detail::kMaxTripleLevels) {
-      // Neighbours in (dy, dx) order share most of their rows and columns.
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        const auto &da = displacements[a], &db = displacements[b];
-        return da.dy != db.dy ? da.dy < db.dy : da.dx < db.dx;
-      });
-      for (std::size_t s = 0; s + 1 < order.size(); s += 2)
-        tasks.push_back({i, 0, {order[s], order[s + 1]}, true});
-      if (order.size() % 2) tasks.push_back({i, displacements[order.back()].dy, {order.back()}});
+      for (const auto& p : plan) {
+        if (p.second == detail::Pass::none)
+          tasks.push_back({i, 0, {p.first}, true});
+        else if (p.between == detail::Pass::none)
+          tasks.push_back({i, 0, {p.first, p.second}, true});
+        else
+          tasks.push_back({i, 0, {p.first, p.second, p.between}, true});
+      }
       continue;
     }
     std::map<int, std::vector<std::size_t>> by_dy;
@@ -229,11 +232,14 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
   detail::parallel_for(tasks.size(), threads, [&](std::size_t t) {
     const auto& task = tasks[t];
     const auto& img = images[task.image];
-    if (task.as_triples) {
+    if (task.triple_pass) {
       auto& set = out[task.image];
-      detail::count_two(img.levels->data(), img.width, img.height, levels,
-                        displacements[task.members[0]], displacements[task.members[1]],
-                        set[task.members[0]].counts.data(), set[task.members[1]].counts.data());
+      const auto& m = task.members;
+      const auto d2 = displacements[m.size() > 1 ? m[1] : m[0]];
+      detail::count_triple_pass(img.levels->data(), img.width, img.height, levels,
+                                displacements[m[0]], d2, set[m[0]].counts.data(),
+                                m.size() > 1 ? set[m[1]].counts.data() : nullptr,
+                                m.size() > 2 ? set[m[2]].counts.data() : nullptr);
     } else if (levels <= 64 && img.width <= 65535)
       count_family<std::uint16_t>(img.levels->data(), img.width, img.height, levels, displacements,
                                   task, out[task.image]);

@@ -5,6 +5,7 @@ percept_add_test(metrics_reference_test LABELS unit
 percept_add_test(metrics_glcm_test LABELS unit
   SOURCES glcm_test.cpp
   LIBS percept_metrics)
+target_include_directories(metrics_glcm_test PRIVATE ${PROJECT_SOURCE_DIR}/metrics)
 percept_add_test(metrics_iqa_test LABELS unit
   SOURCES iqa_properties_test.cpp
   LIBS percept_metrics opencv_core opencv_imgproc opencv_quality)

@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "glcm/pass_plan.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/metrics/ace.hpp"
 #include "percept/metrics/glcm.hpp"
@@ -95,6 +96,32 @@ TEST(Glcm, DisplacementLargerThanImageIsRefused) {
   EXPECT_NO_THROW(glcm(img, 8, {4, 3}));
 }
 
+// Each displacement in exactly one pass; a triangle's `between` is second − first.
+TEST(Glcm, PassPlanCoversEachDisplacementOnce) {
+  using percept::metrics::detail::Pass;
+  const std::vector<std::pair<int, int>> sets = {{4, 4}, {1, 1}, {2, 2}, {3, 3},
+                                                 {6, 6}, {8, 8}, {4, 0}, {0, 3}};
+  for (auto [tnx, tny] : sets) {
+    const auto set = thesis_displacements(tnx, tny);
+    const auto plan = percept::metrics::detail::plan_passes(set);
+    std::vector<int> seen(set.size(), 0);
+    std::size_t triangles = 0;
+    for (const auto& p : plan) {
+      for (std::size_t k : {p.first, p.second, p.between})
+        if (k != Pass::none) ++seen.at(k);
+      if (p.between == Pass::none) continue;
+      ++triangles;
+      EXPECT_EQ(set[p.between].dx, set[p.second].dx - set[p.first].dx);
+      EXPECT_EQ(set[p.between].dy, set[p.second].dy - set[p.first].dy);
+    }
+    EXPECT_EQ(seen, std::vector<int>(set.size(), 1)) << tnx << ", " << tny;
+    if (tnx == 4 && tny == 4) {
+      EXPECT_EQ(triangles, 13u);  // the most possible: ⌊40 / 3⌋
+      EXPECT_EQ(plan.size(), 14u);
+    }
+  }
+}
+
 TEST(Glcm, SetMatchesSingleMatricesForAnyThreadCount) {
   const auto img = random_image(61, 47, 9);
   const auto d = thesis_displacements(3, 2);
@@ -125,8 +152,10 @@ std::vector<std::uint64_t> naive_counts(const GrayLevels& q, int w, int h, int g
 // alone), the fused kernels (G = 64 with runs of consecutive dx), the generic loop and the
 // 32-bit counters (G > 64).
 TEST(Glcm, EveryKernelMatchesTheDefinition) {
-  std::vector<Displacement> odd = {{1, 0},  {0, 1}, {-5, 2}, {3, 3},  {3, 3},
-                                   {-1, 4}, {6, 0}, {0, 9},  {-7, 1}, {2, -3}};
+  // Triangles among them: (1, 0) + (2, −3) = (3, −3) (upwards), (3, 3) + (3, 3) = (6, 6)
+  // (equal values), (1, 0) + (−1, 4) = (0, 4) is not, as (0, 4) is missing.
+  std::vector<Displacement> odd = {{1, 0}, {0, 1}, {-5, 2}, {3, 3},  {3, 3},  {-1, 4},
+                                   {6, 0}, {0, 9}, {-7, 1}, {2, -3}, {3, -3}, {6, 6}};
   const std::vector<std::pair<int, int>> sizes = {{61, 47}, {9, 10}, {300, 12}, {13, 250}};
   for (auto [w, h] : sizes)
     for (int g : {2, 8, 16, 31, 32, 33, 64, 65})

@@ -1,8 +1,9 @@
 // Counting a co-occurrence matrix is one read-modify-write of a counter per pixel pair, and
-// that (about one per cycle) is what bounds its speed. Two displacements that share the
-// reference pixel can be counted with one increment of a triple (q(p), q(p + d1), q(p + d2)):
-// half the increments, and both matrices are the triple table's two marginals.
-#include "count_two.hpp"
+// that (about one per cycle) is what bounds its speed. One increment of a triple
+// (q(p), q(p + d1), q(p + d2)) counts a pair of d1, of d2 and of d2 − d1 at once: the three
+// matrices are the triple table's marginals. Where d2 − d1 is also wanted (pass_plan.cpp finds
+// such triangles), a third of the increments.
+#include "triple_pass.hpp"
 
 #include <algorithm>
 #include <vector>
@@ -13,17 +14,18 @@ namespace percept::metrics::detail {
 namespace {
 
 // 8-bit counters keep the table in L1; the rare wrap to 0 (once per 256 increments of one
-// triple) adds its 256 pairs to both matrices at once. The codes are taken from four segments
+// triple) adds its 256 pairs to the matrices at once. The codes are taken from four segments
 // of the row in turn: a run of equal triples (a flat region) would otherwise chain increments
 // of one counter through memory.
 void tally(const std::uint16_t* code, std::size_t n, int bits, std::size_t g, std::uint8_t* table,
-           std::uint64_t* m1, std::uint64_t* m2) {
+           std::uint64_t* m1, std::uint64_t* m2, std::uint64_t* m12) {
   const unsigned mask = (1u << bits) - 1;
   auto bump = [&](std::uint16_t c) {
     if (++table[c] == 0) [[unlikely]] {
       const std::size_t a = c >> (2 * bits), b1 = (c >> bits) & mask, b2 = c & mask;
       m1[a * g + b1] += 256;
-      m2[a * g + b2] += 256;
+      if (m2) m2[a * g + b2] += 256;
+      if (m12) m12[b1 * g + b2] += 256;
     }
   };
   const std::size_t quarter = n / 4;
@@ -72,9 +74,10 @@ void count_outside(const std::uint16_t* q, int width, int levels, Displacement d
 
 }  // namespace
 
-void count_two(const std::uint16_t* q, int width, int height, int levels, Displacement d1,
-               Displacement d2, std::uint64_t* m1, std::uint64_t* m2) {
+void count_triple_pass(const std::uint16_t* q, int width, int height, int levels, Displacement d1,
+                       Displacement d2, std::uint64_t* m1, std::uint64_t* m2, std::uint64_t* m12) {
   const PairRange r1 = pair_range(width, height, d1), r2 = pair_range(width, height, d2);
+  // Reference pixels with both neighbours inside: the triples.
   const PairRange both{std::max(r1.x0, r2.x0), std::min(r1.x1, r2.x1), std::max(r1.y0, r2.y0),
                        std::min(r1.y1, r2.y1)};
   const std::size_t g = static_cast<std::size_t>(levels);
@@ -92,7 +95,7 @@ void count_two(const std::uint16_t* q, int width, int height, int levels, Displa
       const std::uint16_t* b1 = q + static_cast<std::size_t>(y + d1.dy) * width + both.x0 + d1.dx;
       const std::uint16_t* b2 = q + static_cast<std::size_t>(y + d2.dy) * width + both.x0 + d2.dx;
       encode(a, b1, b2, n, outer, inner, code.data());
-      tally(code.data(), n, bits, g, table.data(), m1, m2);
+      tally(code.data(), n, bits, g, table.data(), m1, m2, m12);
     }
     for (std::size_t i = 0; i < g; ++i)
       for (std::size_t j = 0; j < g; ++j) {
@@ -101,13 +104,27 @@ void count_two(const std::uint16_t* q, int width, int height, int levels, Displa
         for (std::size_t k = 0; k < g; ++k) {
           const std::uint64_t c = table[base + k];
           row += c;
-          m2[i * g + k] += c;
+          if (m2) m2[i * g + k] += c;
         }
         m1[i * g + j] += row;
       }
+    if (m12)
+      for (std::size_t i = 0; i < g; ++i)
+        for (std::size_t j = 0; j < g; ++j) {
+          const std::uint8_t* t = table.data() + ((i << (2 * bits)) | (j << bits));
+          for (std::size_t k = 0; k < g; ++k) m12[j * g + k] += t[k];
+        }
   }
   count_outside(q, width, levels, d1, r1, both, m1);
-  count_outside(q, width, levels, d2, r2, both, m2);
+  if (m2) count_outside(q, width, levels, d2, r2, both, m2);
+  if (m12) {
+    // The pairs (p + d1, p + d2) of the triples have their reference at p + d1.
+    const Displacement d{d2.dx - d1.dx, d2.dy - d1.dy};
+    const PairRange counted = both.empty() ? both
+                                           : PairRange{both.x0 + d1.dx, both.x1 + d1.dx,
+                                                       both.y0 + d1.dy, both.y1 + d1.dy};
+    count_outside(q, width, levels, d, pair_range(width, height, d), counted, m12);
+  }
 }
 
 }  // namespace percept::metrics::detail
