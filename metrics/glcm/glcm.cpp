@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "../common/parallel.hpp"
 #include "pair_range.hpp"
@@ -34,11 +35,12 @@ void check_memory(int levels, std::size_t matrices) {
 
 using detail::pair_range;
 
-// One unit of work. Up to G = 32: one pass of pass_plan.hpp over one image, through a triple
-// table (triple_pass.cpp). Above: the displacements of one image that share a row offset dy;
-// all of them read the same two rows, so each reference pixel is loaded once and increments K
-// different matrices in turn; consecutive increments of one matrix are K apart, which hides
-// the store-to-load latency that runs of equal pairs (flat regions) would otherwise expose.
+// One unit of work. G ≤ 32 on images of 256² and more: one pass of pass_plan.hpp over one
+// image, through a triple table (triple_pass.cpp). Otherwise: the displacements of one image that
+// share a row offset dy; all of them read the same two rows, so each reference pixel is loaded once
+// and increments K different matrices in turn; consecutive increments of one matrix are K apart,
+// which hides the store-to-load latency that runs of equal pairs (flat regions) would otherwise
+// expose.
 struct Task {
   std::size_t image;
   int dy;
@@ -80,7 +82,7 @@ bool fused(const std::uint32_t* ra, const std::uint16_t* b, int xa, int xb, int 
     if (d[k].dx != d[0].dx + static_cast<int>(k)) return false;
   const std::uint16_t* n = b + d[0].dx;
   const int k_count = static_cast<int>(d.size());
-  // G ≤ 32 goes through triple passes; G = 64 is the common choice above it.
+  // G = 64: the common choice above the triple passes' G ≤ 32.
   return levels == 64 && fused_levels<64>(ra, n, xa, xb, k_count, local);
 }
 
@@ -188,8 +190,7 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
   const std::size_t cells = static_cast<std::size_t>(levels) * levels;
   std::vector<std::vector<Glcm>> out(images.size());
   std::vector<Task> tasks;
-  const auto plan = levels <= detail::kMaxTripleLevels ? detail::plan_passes(displacements)
-                                                       : std::vector<detail::Pass>{};
+  std::vector<detail::Pass> plan;
   for (std::size_t i = 0; i < images.size(); ++i) {
     const auto& img = images[i];
     if (!img.levels || img.levels->size() != static_cast<std::size_t>(img.width) * img.height)
@@ -203,7 +204,8 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
       out[i][k].counts.assign(cells, 0);
       order.push_back(k);
     }
-    if (levels <= detail::kMaxTripleLevels) {
+    if (detail::triple_passes_pay(levels, img.width, img.height)) {
+      if (plan.empty()) plan = detail::plan_passes(displacements);
       for (const auto& p : plan) {
         if (p.second == detail::Pass::none)
           tasks.push_back({i, 0, {p.first}, true});
@@ -216,7 +218,7 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
     }
     std::map<int, std::vector<std::size_t>> by_dy;
     for (std::size_t k : order) by_dy[displacements[k].dy].push_back(k);
-    // At most 9 matrices per task keeps a task's counters in L1/L2 for G = 64.
+    // At most 9 matrices per task keeps a task's counters in L1/L2 up to G = 64.
     for (auto& [dy, members] : by_dy)
       for (std::size_t s = 0; s < members.size(); s += 9)
         tasks.push_back(
@@ -256,7 +258,8 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
 std::vector<Glcm> glcm_set(const GrayLevels& quantised, int width, int height, int levels,
                            const std::vector<Displacement>& displacements, bool symmetric,
                            unsigned threads) {
-  return glcm_sets({{&quantised, width, height}}, levels, displacements, symmetric, threads)[0];
+  auto sets = glcm_sets({{&quantised, width, height}}, levels, displacements, symmetric, threads);
+  return std::move(sets[0]);  // not a copy of every matrix
 }
 
 Glcm glcm(const LumaImage& image, int levels, Displacement d, bool symmetric) {

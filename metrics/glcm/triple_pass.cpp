@@ -74,6 +74,20 @@ void count_outside(const std::uint16_t* q, int width, int levels, Displacement d
 
 }  // namespace
 
+int triple_bits(int levels) {
+  int bits = 1;
+  while ((1 << bits) < levels) ++bits;
+  return bits;
+}
+
+bool triple_passes_pay(int levels, int width, int height) {
+  if (levels > kMaxTripleLevels) return false;
+  // A triangle pass costs an increment per pixel plus three sums over the table; counting its
+  // three matrices directly costs three increments per pixel.
+  const double table = static_cast<double>(std::size_t{1} << (3 * triple_bits(levels)));
+  return static_cast<double>(width) * height >= 2 * table;
+}
+
 void count_triple_pass(const std::uint16_t* q, int width, int height, int levels, Displacement d1,
                        Displacement d2, std::uint64_t* m1, std::uint64_t* m2, std::uint64_t* m12) {
   const PairRange r1 = pair_range(width, height, d1), r2 = pair_range(width, height, d2);
@@ -83,13 +97,16 @@ void count_triple_pass(const std::uint16_t* q, int width, int height, int levels
   const std::size_t g = static_cast<std::size_t>(levels);
   if (!both.empty()) {
     // Code (a, b1, b2) as bit fields, so that the rare carry decodes with shifts.
-    int bits = 1;
-    while ((1 << bits) < levels) ++bits;
-    std::vector<std::uint8_t> table(std::size_t{1} << (3 * bits), 0);
+    const int bits = triple_bits(levels);
+    // Per-thread scratch: fresh 32 KiB blocks each call made glibc trim and regrow its heap,
+    // and the page faults cost more than counting a small image.
+    thread_local std::vector<std::uint8_t> table;
+    thread_local std::vector<std::uint16_t> code;
+    table.assign(std::size_t{1} << (3 * bits), 0);
     const std::uint16_t inner = static_cast<std::uint16_t>(1u << bits);
     const std::uint16_t outer = static_cast<std::uint16_t>(1u << (2 * bits));
     const std::size_t n = static_cast<std::size_t>(both.x1 - both.x0);
-    std::vector<std::uint16_t> code(n);
+    code.resize(n);
     for (int y = both.y0; y < both.y1; ++y) {
       const std::uint16_t* a = q + static_cast<std::size_t>(y) * width + both.x0;
       const std::uint16_t* b1 = q + static_cast<std::size_t>(y + d1.dy) * width + both.x0 + d1.dx;
