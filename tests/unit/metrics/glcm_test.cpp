@@ -147,16 +147,18 @@ std::vector<std::uint64_t> naive_counts(const GrayLevels& q, int w, int h, int g
 }
 
 // Every counting path must equal the definition for any set (duplicates, odd counts,
-// displacements as large as the image) and thread count: the triple tables of count_two
-// (G ≤ 32, two displacements a pass, their border pixels counted one by one, the odd one out
-// alone), the fused kernels (G = 64 with runs of consecutive dx), the generic loop and the
+// displacements as large as the image) and thread count: the triple passes (G ≤ 32 on large
+// enough images: triangles, pairs and the odd one out, their border pixels counted one by
+// one), the fused kernels (G = 64 with runs of consecutive dx), the generic loop and the
 // 32-bit counters (G > 64).
 TEST(Glcm, EveryKernelMatchesTheDefinition) {
   // Triangles among them: (1, 0) + (2, −3) = (3, −3) (upwards), (3, 3) + (3, 3) = (6, 6)
   // (equal values), (1, 0) + (−1, 4) = (0, 4) is not, as (0, 4) is missing.
   std::vector<Displacement> odd = {{1, 0}, {0, 1}, {-5, 2}, {3, 3},  {3, 3},  {-1, 4},
                                    {6, 0}, {0, 9}, {-7, 1}, {2, -3}, {3, -3}, {6, 6}};
-  const std::vector<std::pair<int, int>> sizes = {{61, 47}, {9, 10}, {300, 12}, {13, 250}};
+  // The last two are large enough for triple passes up to G = 32 (≥ 65536 pixels).
+  const std::vector<std::pair<int, int>> sizes = {{61, 47},  {9, 10},    {300, 12},
+                                                  {13, 250}, {301, 223}, {40, 1700}};
   for (auto [w, h] : sizes)
     for (int g : {2, 8, 16, 31, 32, 33, 64, 65})
       for (const auto& set : {thesis_displacements(4, 4), odd}) {
