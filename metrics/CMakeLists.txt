@@ -14,6 +14,8 @@ add_library(percept_metrics
   iqa/vifp.cpp
   iqa/vif.cpp
   iqa/steerable_pyramid.cpp
+  iqa/sp5_filters.cpp
+  iqa/spatial_steerable_pyramid.cpp
   iqa/wsnr.cpp
   iqa/nqm.cpp
   iqa/wavelet97.cpp
