@@ -26,6 +26,16 @@ void add_quality(CLI::App& metric) {
                       "scale)")
           ->check(CLI::IsMember({"wang2003", "ssim_mscale_new"}))
           ->capture_default_str();
+    if (spec.name == "vif" || spec.name == "ifc") {
+      args->variant = "frequency";
+      sub->add_option("--variant", args->variant,
+                      "frequency (steerable pyramid built in the frequency domain, buildSFpyr "
+                      "construction) or metrix (vifvec.m / ifcvec.m and MeTriX MuX: "
+                      "buildSpyr(im, 4, 'sp5Filters', 'reflect1'), Simoncelli's spatial "
+                      "pyramid with corrDn reflect1 borders; needs 72×72)")
+          ->check(CLI::IsMember({"frequency", "metrix"}))
+          ->capture_default_str();
+    }
     if (spec.name == "vsnr") {
       sub->add_option("--alpha", args->vsnr.alpha,
                       "Weight of perceived contrast against global precedence (0..1)")
@@ -44,6 +54,7 @@ void add_quality(CLI::App& metric) {
       const auto dist = read_luma(args->dist);
       const MetricSpec* chosen = s;
       if (args->variant == "ssim_mscale_new") chosen = find_metric("msssim_mscale_new");
+      if (args->variant == "metrix") chosen = find_metric(s->name + "_metrix");
       const double value =
           s->name == "vsnr" ? vsnr(ref, dist, args->vsnr) : chosen->compute(ref, dist);
       cli::print_result({{s->name, value}}, format_number(value));

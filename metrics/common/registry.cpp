@@ -10,6 +10,10 @@ double msssim_wang(const LumaImage& a, const LumaImage& b) { return msssim(a, b)
 double msssim_mscale_new(const LumaImage& a, const LumaImage& b) {
   return msssim(a, b, MsssimVariant::ssim_mscale_new);
 }
+double vif_frequency(const LumaImage& a, const LumaImage& b) { return vif(a, b); }
+double vif_metrix(const LumaImage& a, const LumaImage& b) { return vif(a, b, VifVariant::metrix); }
+double ifc_frequency(const LumaImage& a, const LumaImage& b) { return ifc(a, b); }
+double ifc_metrix(const LumaImage& a, const LumaImage& b) { return ifc(a, b, VifVariant::metrix); }
 }  // namespace
 
 const std::vector<MetricSpec>& metric_specs() {
@@ -41,12 +45,15 @@ const std::vector<MetricSpec>& metric_specs() {
       {"vif", "visual information fidelity (wavelet domain)",
        "Sheikh & Bovik 2006 (vifvec.m): GSM on a 4-scale, 6-orientation steerable pyramid "
        "(frequency-domain construction), 3×3 vectors, σ²_n = 0.4, the 0 and π/2 bands of each "
-       "scale; needs 65×65",
-       vif},
+       "scale; needs 65×65 (--variant metrix: the spatial sp5Filters pyramid with reflect1 "
+       "borders that vifvec.m and MeTriX MuX build, buildSpyr(im, 4, 'sp5Filters', "
+       "'reflect1'); needs 72×72)",
+       vif_frequency},
       {"ifc", "information fidelity criterion in bits per pixel",
        "Sheikh, Bovik & de Veciana 2005 (ifcvec.m): the VIF model and subbands without visual "
-       "noise, bits per pixel; needs 65×65",
-       ifc},
+       "noise, bits per pixel; needs 65×65 (--variant metrix: on buildSpyr's sp5Filters "
+       "pyramid as ifcvec.m and MeTriX MuX; needs 72×72)",
+       ifc_frequency},
       {"nqm", "noise quality measure in dB",
        "Damera-Venkata et al. 2000 as MeTriX MuX nqm_modified.m: cosine-log filter bank, Peli "
        "contrast, masking, CSF thresholds, viewing angle 1/3.5 rad",
@@ -62,6 +69,14 @@ const std::vector<MetricSpec>& metric_specs() {
        "sRGB display b = 0, k = 0.02874, gamma = 2.2, 96 pixels/inch at 19.1 inches; +inf "
        "below the detection threshold; needs 32×32",
        static_cast<double (*)(const LumaImage&, const LumaImage&)>(vsnr)},
+      {"vif_metrix", "VIF on the sp5Filters spatial pyramid (batch column)",
+       "vifvec.m / MeTriX MuX: buildSpyr(im, 4, 'sp5Filters', 'reflect1'), bands 1 and 4 of each "
+       "level; needs 72×72",
+       vif_metrix, false},
+      {"ifc_metrix", "IFC on the sp5Filters spatial pyramid (batch column)",
+       "ifcvec.m / MeTriX MuX: buildSpyr(im, 4, 'sp5Filters', 'reflect1'), bands 1 and 4 of each "
+       "level; needs 72×72",
+       ifc_metrix, false},
   };
   return specs;
 }

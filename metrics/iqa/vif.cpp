@@ -1,13 +1,18 @@
 // Wavelet-domain VIF (Sheikh & Bovik 2006) and IFC (Sheikh, Bovik & de Veciana 2005): the
 // Gaussian scale mixture model of vifvec.m / ifcvec.m on steerable-pyramid subbands, with
-// 3×3 coefficient vectors (M = 3).
+// 3×3 coefficient vectors (M = 3). The pyramid is a parameter: the frequency-domain
+// construction (steerable_pyramid.hpp, the default) or, for VifVariant::metrix, the spatial
+// sp5Filters pyramid that vifvec.m and MeTriX MuX build (spatial_steerable_pyramid.hpp).
 #include <Eigen/Dense>
 
 #include <array>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "percept/metrics/iqa.hpp"
 #include "plane.hpp"
+#include "spatial_steerable_pyramid.hpp"
 #include "steerable_pyramid.hpp"
 
 namespace percept::metrics {
@@ -15,9 +20,11 @@ namespace {
 
 constexpr int M = 3;
 constexpr double tol = 1e-15;
-// vifvec.m and ifcvec.m evaluate subbands [4 7 10 … 25] of ind2wtree, which lists the pyramid
-// coarse to fine with the orientations of each level reversed: orientations 1 and 4 of 6
-// (1-based), i.e. 0 and π/2, at each of the 4 levels.
+// vifvec.m and ifcvec.m evaluate subbands [4 7 10 … 25] of ind2wtree, which reverses the whole
+// buildSpyr list [hi0, level 1 bands 1..6, …, level 4 bands 1..6, residual]: index 26 − 6(L − 1)
+// − b for band b of level L (1-based, level 1 the finest), so 4, 7, … pick bands 4 and 1 of every
+// level, i.e. 0-based orientations 3 and 0. In buildSpyr's sp5 order band 1 is the horizontal
+// derivative and band 4 the vertical one; in the frequency pyramid they are the 0 and π/2 bands.
 const std::vector<int> kOrientations = {0, 3};
 constexpr int kLevels = 4;
 
@@ -142,44 +149,53 @@ double sum_inner(const BlockField& f, int winsize, Term term) {
   return sum;
 }
 
-}  // namespace
+// The subbands vifvec.m evaluates (bands[level][b] for b in kOrientations), of either pyramid.
+std::vector<std::vector<detail::Plane>> subbands(const LumaImage& image, VifVariant variant) {
+  const auto plane = detail::to_plane(image);
+  if (variant == VifVariant::metrix)
+    return detail::spatial_steerable_pyramid(plane, kLevels, kOrientations).bands;
+  return detail::steerable_pyramid(plane, kLevels, 6, kOrientations).bands;
+}
 
-double vif(const LumaImage& ref, const LumaImage& dist) {
-  detail::check_pair(ref, dist, 65, "VIF");
-  constexpr double sigma_nsq = 0.4;
-  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6, kOrientations);
-  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6, kOrientations);
-  double num = 0, den = 0;
+// Checks the pair, then calls visit(field, winsize) for each subband pair, finest level first.
+// The metrix variant needs 72×72: buildSpyr's maxPyrHt allows 4 sp5 levels from ⌊n/8⌋ ≥ 9 on.
+template <class Visit>
+void for_each_subband(const LumaImage& ref, const LumaImage& dist, VifVariant variant,
+                      const char* metric, Visit visit) {
+  const bool metrix = variant == VifVariant::metrix;
+  detail::check_pair(ref, dist, metrix ? 72 : 65,
+                     metrix ? (std::string(metric) + " (metrix)").c_str() : metric);
+  const auto br = subbands(ref, variant), bd = subbands(dist, variant);
   for (int level = 0; level < kLevels; ++level) {
     // 2^lev + 1 with lev = 1 at the coarsest level: 17 at the finest … 3 at the coarsest.
     const int winsize = (1 << (kLevels - level)) + 1;
-    for (int b : kOrientations) {
-      const auto f = estimate(pr.bands[level][b], pd.bands[level][b], winsize);
-      num += sum_inner(f, winsize, [](double g, double vv, double ss, double l) {
-        return std::log2(1 + g * g * ss * l / (vv + sigma_nsq));
-      });
-      den += sum_inner(f, winsize, [](double, double, double ss, double l) {
-        return std::log2(1 + ss * l / sigma_nsq);
-      });
-    }
+    for (int b : kOrientations) visit(estimate(br[level][b], bd[level][b], winsize), winsize);
   }
+}
+
+}  // namespace
+
+double vif(const LumaImage& ref, const LumaImage& dist, VifVariant variant) {
+  constexpr double sigma_nsq = 0.4;
+  double num = 0, den = 0;
+  for_each_subband(ref, dist, variant, "VIF", [&](const BlockField& f, int winsize) {
+    num += sum_inner(f, winsize, [](double g, double vv, double ss, double l) {
+      return std::log2(1 + g * g * ss * l / (vv + sigma_nsq));
+    });
+    den += sum_inner(f, winsize, [](double, double, double ss, double l) {
+      return std::log2(1 + ss * l / sigma_nsq);
+    });
+  });
   return num / den;
 }
 
-double ifc(const LumaImage& ref, const LumaImage& dist) {
-  detail::check_pair(ref, dist, 65, "IFC");
-  const auto pr = detail::steerable_pyramid(detail::to_plane(ref), kLevels, 6, kOrientations);
-  const auto pd = detail::steerable_pyramid(detail::to_plane(dist), kLevels, 6, kOrientations);
+double ifc(const LumaImage& ref, const LumaImage& dist, VifVariant variant) {
   double total = 0;
-  for (int level = 0; level < kLevels; ++level) {
-    const int winsize = (1 << (kLevels - level)) + 1;
-    for (int b : kOrientations) {
-      const auto f = estimate(pr.bands[level][b], pd.bands[level][b], winsize);
-      total += sum_inner(f, winsize, [](double g, double vv, double ss, double l) {
-        return std::log2(1 + g * g * ss * l / (vv + 1e-10));  // ifcvec.m's zero-variance guard
-      });
-    }
-  }
+  for_each_subband(ref, dist, variant, "IFC", [&](const BlockField& f, int winsize) {
+    total += sum_inner(f, winsize, [](double g, double vv, double ss, double l) {
+      return std::log2(1 + g * g * ss * l / (vv + 1e-10));  // ifcvec.m's zero-variance guard
+    });
+  });
   // ifcvec.m: "normalize to size of the image".
   return total / (static_cast<double>(ref.width) * ref.height);
 }

@@ -70,15 +70,22 @@ const std::vector<Named> metrics = {
     {"uqi", uqi, 1.0, true},
     {"vifp", vifp, 1.0, false},
     {"wsnr", wsnr, INFINITY, false},
-    {"vif", vif, 1.0, false},
+    {"vif", [](const LumaImage& a, const LumaImage& b) { return vif(a, b); }, 1.0, false},
     {"nqm", nqm, INFINITY, false},
     {"msssim_mscale_new",
      [](const LumaImage& a, const LumaImage& b) {
        return msssim(a, b, MsssimVariant::ssim_mscale_new);
      },
      1.0, true},
-    {"ifc", ifc, NAN, false},  // unbounded: identical images give its maximum
+    {"ifc", [](const LumaImage& a, const LumaImage& b) { return ifc(a, b); }, NAN,
+     false},  // unbounded: identical images give its maximum
     {"vsnr", [](const LumaImage& a, const LumaImage& b) { return vsnr(a, b); }, INFINITY, false},
+    {"vif_metrix",
+     [](const LumaImage& a, const LumaImage& b) { return vif(a, b, VifVariant::metrix); }, 1.0,
+     false},
+    {"ifc_metrix",
+     [](const LumaImage& a, const LumaImage& b) { return ifc(a, b, VifVariant::metrix); }, NAN,
+     false},
 };
 
 }  // namespace

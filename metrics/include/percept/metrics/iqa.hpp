@@ -50,12 +50,17 @@ double wsnr(const LumaImage& ref, const LumaImage& dist);
 // orientations, of which the 0 and π/2 bands of each scale, the subbands vifvec.m selects),
 // 3×3 vectors, σ²_n = 0.4, window 2^lev + 1 for the distortion channel. Needs 65×65. 1 for
 // identical images.
-double vif(const LumaImage& ref, const LumaImage& dist);
+// VifVariant::metrix: the same model on the pyramid vifvec.m and MeTriX MuX build,
+// buildSpyr(im, 4, 'sp5Filters', 'reflect1') (Simoncelli's spatial pyramid, corrDn correlation
+// with borders reflected about the edge sample), its bands 1 and 4 (horizontal and vertical
+// derivatives) at each level. Needs 72×72 (buildSpyr allows 4 levels from there on).
+enum class VifVariant { frequency, metrix };
+double vif(const LumaImage& ref, const LumaImage& dist, VifVariant variant = VifVariant::frequency);
 
 // Information fidelity criterion (Sheikh, Bovik & de Veciana 2005, ifcvec.m): the same model
 // and subbands without visual noise (1e-10 guards zero variance), in bits per pixel (ifcvec.m
-// divides by the image size); unbounded above. Needs 65×65.
-double ifc(const LumaImage& ref, const LumaImage& dist);
+// divides by the image size); unbounded above. Needs 65×65 (metrix: 72×72, as VIF).
+double ifc(const LumaImage& ref, const LumaImage& dist, VifVariant variant = VifVariant::frequency);
 
 // Noise quality measure (Damera-Venkata et al. 2000, MeTriX MuX nqm_modified.m): Peli contrast
 // pyramid, masking and CSF thresholds at a viewing angle of 1/3.5 rad; in dB, +inf for
