@@ -11,3 +11,8 @@ percept_add_test(metrics_iqa_test LABELS unit
 percept_add_test(metrics_cli_test LABELS integration
   SOURCES cli_test.cpp
   LIBS percept_metrics OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+percept_add_test(metrics_vif_metrix_test LABELS unit
+  SOURCES vif_metrix_test.cpp
+  LIBS percept_metrics nlohmann_json::nlohmann_json)
+# The test reads the internal spatial pyramid and sp5 taps directly.
+target_include_directories(metrics_vif_metrix_test PRIVATE ${CMAKE_SOURCE_DIR}/metrics/iqa)
