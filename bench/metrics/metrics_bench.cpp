@@ -61,13 +61,13 @@ void BM_Ssim(benchmark::State& state) {
 BENCHMARK(BM_Ssim)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_Quality(benchmark::State& state) {
-  static const char* names[] = {"psnr", "msssim", "uqi",  "vifp", "vif",
-                                "ifc",  "nqm",    "wsnr", "vsnr"};
+  static const char* names[] = {"psnr", "msssim", "uqi",  "vifp",       "vif",       "ifc",
+                                "nqm",  "wsnr",   "vsnr", "vif_metrix", "ifc_metrix"};
   const MetricSpec* spec = find_metric(names[state.range(0)]);
   state.SetLabel(spec->name);
   for (auto _ : state) benchmark::DoNotOptimize(spec->compute(image_a(), image_b()));
 }
-BENCHMARK(BM_Quality)->DenseRange(0, 8)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Quality)->DenseRange(0, 10)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/huge_pages.hpp"
 #include "percept/metrics/iqa.hpp"
 #include "plane.hpp"
 #include "spatial_steerable_pyramid.hpp"
@@ -62,7 +63,8 @@ BlockField estimate(const detail::Plane& ref, const detail::Plane& dist, int win
   for (int bx = 0; bx < f.bw; ++bx)
     for (int t = 0; t < winsize; ++t)
       cols[static_cast<std::size_t>(bx) * winsize + t] = reflect1(bx * M + M / 2 + t - half, w);
-  std::vector<double> rows(static_cast<std::size_t>(h) * f.bw * 5);  // [row][bx][quantity]
+  // [row][bx][quantity]; huge pages: at the finest level this is 5/3 of the band's size.
+  auto rows = detail::huge_page_vector<double>(static_cast<std::size_t>(h) * f.bw * 5);
   for (int y = 0; y < h; ++y) {
     const double* a = ref.row(y);
     const double* b = dist.row(y);
@@ -158,6 +160,8 @@ std::vector<std::vector<detail::Plane>> subbands(const LumaImage& image, VifVari
 }
 
 // Checks the pair, then calls visit(field, winsize) for each subband pair, finest level first.
+// The fields are estimated in parallel (one subband per task) and visited in that fixed order,
+// so the sums do not depend on the thread count.
 // The metrix variant needs 72×72: buildSpyr's maxPyrHt allows 4 sp5 levels from ⌊n/8⌋ ≥ 9 on.
 template <class Visit>
 void for_each_subband(const LumaImage& ref, const LumaImage& dist, VifVariant variant,
@@ -166,11 +170,15 @@ void for_each_subband(const LumaImage& ref, const LumaImage& dist, VifVariant va
   detail::check_pair(ref, dist, metrix ? 72 : 65,
                      metrix ? (std::string(metric) + " (metrix)").c_str() : metric);
   const auto br = subbands(ref, variant), bd = subbands(dist, variant);
-  for (int level = 0; level < kLevels; ++level) {
-    // 2^lev + 1 with lev = 1 at the coarsest level: 17 at the finest … 3 at the coarsest.
-    const int winsize = (1 << (kLevels - level)) + 1;
-    for (int b : kOrientations) visit(estimate(br[level][b], bd[level][b], winsize), winsize);
-  }
+  // 2^lev + 1 with lev = 1 at the coarsest level: 17 at the finest … 3 at the coarsest.
+  auto winsize = [](std::size_t task) { return (1 << (kLevels - static_cast<int>(task) / 2)) + 1; };
+  std::vector<BlockField> fields(kLevels * kOrientations.size());
+  detail::parallel_for(fields.size(), 0, [&](std::size_t task) {
+    const std::size_t level = task / kOrientations.size();
+    const int b = kOrientations[task % kOrientations.size()];
+    fields[task] = estimate(br[level][b], bd[level][b], winsize(task));
+  });
+  for (std::size_t task = 0; task < fields.size(); ++task) visit(fields[task], winsize(task));
 }
 
 }  // namespace

@@ -317,3 +317,27 @@ TEST(MetricCli, BatchWritesOneRowPerPair) {
   EXPECT_NE(bad.err.find("/items/2/files"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("distorted"), std::string::npos) << bad.err;
 }
+
+TEST(MetricCli, VifAndIfcMetrixVariantFlag) {
+  const auto a = gray_png("vif_a.png", 90, 80, 41), b = gray_png("vif_b.png", 90, 80, 42);
+  const auto la = percept::metrics::make_luma(90, 80, texture(90, 80, 41));
+  const auto lb = percept::metrics::make_luma(90, 80, texture(90, 80, 42));
+  using percept::metrics::VifVariant;
+  for (const std::string name : {"vif", "ifc"}) {
+    const auto f = name == "vif" ? percept::metrics::vif : percept::metrics::ifc;
+    auto j = json_of(run_percept({"metric", name, a.string(), b.string(), "--json"}));
+    EXPECT_EQ(j[name].get<double>(), f(la, lb, VifVariant::frequency)) << name;
+    j = json_of(
+        run_percept({"metric", name, a.string(), b.string(), "--variant", "metrix", "--json"}));
+    EXPECT_EQ(j[name].get<double>(), f(la, lb, VifVariant::metrix)) << name;
+    EXPECT_NE(f(la, lb, VifVariant::metrix), f(la, lb, VifVariant::frequency)) << name;
+    EXPECT_EQ(run_percept({"metric", name, a.string(), b.string(), "--variant", "x"}).exit_code, 2);
+    const auto h = run_percept({"metric", name, "--help"});
+    EXPECT_NE(h.out.find("metrix"), std::string::npos) << h.out;
+    EXPECT_NE(h.out.find("sp5Filters"), std::string::npos) << h.out;
+  }
+  // The batch-only columns name the variant.
+  EXPECT_NE(percept::metrics::find_metric("vif_metrix"), nullptr);
+  EXPECT_NE(percept::metrics::find_metric("ifc_metrix"), nullptr);
+  EXPECT_FALSE(percept::metrics::find_metric("vif_metrix")->subverb);
+}
