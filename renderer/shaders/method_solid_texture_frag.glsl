@@ -57,8 +57,9 @@ float gabor3(vec3 x, int layer) {
       }
   return sum * u_norm;
 }
-vec4 sample_solid(vec3 x) {
-  if (u_procedural == 0) return texture(u_solid, x);
+// gx, gy: the screen derivatives of x (raster mode picks its mip level from them).
+vec4 sample_solid(vec3 x, vec3 gx, vec3 gy) {
+  if (u_procedural == 0) return textureGrad(u_solid, x, gx, gy);
   vec4 v = vec4(0.0);
   for (int l = 0; l < u_layers; ++l) v[l] = gabor3(x, l);
   return v;
@@ -85,10 +86,17 @@ void main() {
   // texel at the object origin, and a periodic raster at every dyadic lattice point, where the
   // four octaves add up coherently (variance up to (Σα)² = 1 instead of Σα²).
   vec3 x = v_object_position * u_object_scale;
-  vec4 n = a1 * sample_solid(ldexp(x, ivec3(-k)) + octave_shift(-k)) +
-           a2 * sample_solid(ldexp(x, ivec3(1 - k)) + octave_shift(1 - k)) +
-           a3 * sample_solid(ldexp(x, ivec3(2 - k)) + octave_shift(2 - k)) +
-           a4 * sample_solid(ldexp(x, ivec3(3 - k)) + octave_shift(3 - k));
+  // Mip levels from the derivatives of the continuous position, scaled like each octave: the
+  // implicit derivatives of texture() would see k jump between neighbouring fragments where
+  // z crosses a power of two and take the coarsest level there, a seam line that sweeps over
+  // the surface during a zoom (a temporal pop in every frame it crosses).
+  vec3 gx = dFdx(x), gy = dFdy(x);
+  vec4 n = vec4(0.0);
+  float a[4] = float[4](a1, a2, a3, a4);
+  for (int i = 0; i < 4; ++i) {
+    ivec3 e = ivec3(i - k);
+    n += a[i] * sample_solid(ldexp(x, e) + octave_shift(i - k), ldexp(gx, e), ldexp(gy, e));
+  }
   if (u_variance_preserving != 0) n /= sqrt(a1 * a1 + a2 * a2 + a3 * a3 + a4 * a4);
   o_pattern = n;
 }

@@ -186,5 +186,44 @@ TEST(SolidTexture, NoJumpAtAZoomCycleBoundary) {
   EXPECT_LE(boundary, 2.0 * typical);
 }
 
+// A ground plane seen at a grazing angle spans many zoom cycles: every row of the image is an
+// iso-depth line, and rows where z crosses a power of two are where the octave index k jumps
+// between neighbouring fragments. The pattern must keep its contrast there (implicit texture
+// derivatives took the coarsest mip level across the jump: a flat seam line).
+TEST(SolidTexture, NoSeamWhereDepthCrossesAPowerOfTwo) {
+  gl_context();
+  Scene scene = scene_from(R"({"name": "ground", "resolution": [128, 96], "fps": 25,
+    "lighting": {"enabled": false},
+    "camera": {"fov": 35, "near": 0.01, "far": 1000, "eye": [0, 1.5, 0], "target": [0, 0, -2]},
+    "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [60, 60]}}],
+    "output": {"png_bits": 16}})");
+  scene.methods = {
+      {"solid_texture",
+       {{"style", "raw"}, {"pattern", kPattern}, {"resolution", 64}, {"object_scale", 0.5}},
+       "/methods/0"}};
+  FrameRenderer renderer(scene, {Buffer::object_id});
+  renderer.render(0);
+  const auto n = raw_pattern(renderer);
+  const auto g = renderer.read_gbuffer({Buffer::object_id});
+  std::vector<double> contrast;  // mean |n| of each row fully on the plane
+  for (int y = 0; y < g.height; ++y) {
+    double sum = 0;
+    int count = 0;
+    for (int x = 0; x < g.width; ++x)
+      if (g.object_id[g.index(x, y)] != 0) sum += std::abs(n[g.index(x, y)]), ++count;
+    if (count == g.width) contrast.push_back(sum / count);
+  }
+  ASSERT_GT(contrast.size(), 30u);
+  double worst = 1e9;
+  for (std::size_t r = 4; r + 4 < contrast.size(); ++r) {
+    std::vector<double> around(contrast.begin() + static_cast<std::ptrdiff_t>(r - 4),
+                               contrast.begin() + static_cast<std::ptrdiff_t>(r + 5));
+    std::sort(around.begin(), around.end());
+    worst = std::min(worst, contrast[r] / around[4]);
+  }
+  std::printf("DST ground plane: lowest row contrast against its 9-row median %.3f\n", worst);
+  EXPECT_GT(worst, 0.6);
+}
+
 }  // namespace
 }  // namespace percept::render::methods_test
