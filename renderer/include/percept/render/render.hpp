@@ -14,8 +14,8 @@
 
 namespace percept::render {
 
-// Bumped whenever a change to the renderer changes its output.
-inline constexpr const char* kRendererRevision = "percept-render/1";
+// Bumped whenever a change to the renderer changes its output (2: DST samples with textureGrad).
+inline constexpr const char* kRendererRevision = "percept-render/2";
 
 std::string config_hash(const Scene& scene);
 
