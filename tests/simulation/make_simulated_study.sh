@@ -7,25 +7,14 @@
 #   criteria-S1 / criteria-S2 for the set seen second, and a questionnaire.
 # Images are ffmpeg lavfi test sources; the manifest lists their SHA-256.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/../support/lavfi_pair_sets.sh"
 dir=$1
 mkdir -p "$dir"
 cd "$dir"
-ff() { ffmpeg -nostdin -loglevel error -y "$@"; }
-sha() { sha256sum "$1" | cut -d' ' -f1; }
 items=()
-mkdir -p S1 S2 R
-for set in S1 S2; do
-  start=$([[ $set == S1 ]] && echo 0 || echo 10)
-  ff -f lavfi -i "testsrc=size=32x24:rate=1:decimals=0,trim=start=$start" -frames:v 10 -start_number 0 "$set/orig_%d.png"
-  ff -start_number 0 -i "$set/orig_%d.png" -vf negate -start_number 0 "$set/dist_%d.png"
-  ff -start_number 0 -i "$set/orig_%d.png" -start_number 0 -i "$set/dist_%d.png" -filter_complex hstack -start_number 0 "$set/pair_%d.png"
-  ids=()
-  for i in $(seq 0 9); do
-    id="$set-t$i"; ids+=("\"$id\"")
-    items+=("{\"id\": \"$id\", \"label\": \"$set texture $i\", \"group\": \"class$i\", \"kind\": \"pair\", \"attributes\": {\"set\": \"$set\"}, \"files\": {\"original\": {\"path\": \"$set/orig_$i.png\", \"sha256\": \"$(sha $set/orig_$i.png)\"}, \"distorted\": {\"path\": \"$set/dist_$i.png\", \"sha256\": \"$(sha $set/dist_$i.png)\"}, \"pair\": {\"path\": \"$set/pair_$i.png\", \"sha256\": \"$(sha $set/pair_$i.png)\"}}}")
-  done
-  declare "ids_$set=$(IFS=,; echo "${ids[*]}")"
-done
+pair_set S1 32x24 0 "S1 texture "
+pair_set S2 32x24 10 "S2 texture "
+mkdir -p R
 ff -f lavfi -i "testsrc2=size=32x24:rate=1" -frames:v 6 -start_number 0 "R/s_%d.png"
 methods=(shower_door texture_mapping dynamic_2d advection solid_texture npr_gabor)
 rids=()

@@ -4,11 +4,10 @@
 #   rows:    the chapter-11 study (six stills, six looping videos in H.264 MP4 and VP9 WebM)
 # Images and videos come from ffmpeg's lavfi test sources; the manifest lists their SHA-256.
 set -euo pipefail
+source "$(cd "$(dirname "$0")" && pwd)/../../support/lavfi_pair_sets.sh"
 dir=$1 kind=$2
 mkdir -p "$dir"
 cd "$dir"
-ff() { ffmpeg -nostdin -loglevel error -y "$@"; }
-sha() { sha256sum "$1" | cut -d' ' -f1; }
 items=()
 
 texts='"texts": {
@@ -24,19 +23,8 @@ questionnaire='{"id": "questionnaire", "type": "questionnaire",
        {"id": "comments", "kind": "text", "label": {"en": "Were the instructions clear?", "fr": "Les instructions étaient-elles claires ?"}}]}'
 
 if [[ $kind == columns ]]; then
-  mkdir -p S1 S2
-  for set in S1 S2; do
-    seed=$([[ $set == S1 ]] && echo 0 || echo 10)
-    ff -f lavfi -i "testsrc=size=48x32:rate=1:decimals=0,trim=start=$seed" -frames:v 10 -start_number 0 "$set/orig_%d.png"
-    ff -start_number 0 -i "$set/orig_%d.png" -vf negate -start_number 0 "$set/dist_%d.png"
-    ff -start_number 0 -i "$set/orig_%d.png" -start_number 0 -i "$set/dist_%d.png" -filter_complex hstack -start_number 0 "$set/pair_%d.png"
-    ids=()
-    for i in $(seq 0 9); do
-      id="$set-t$i"; ids+=("\"$id\"")
-      items+=("{\"id\": \"$id\", \"label\": \"Texture $i\", \"group\": \"class$i\", \"kind\": \"pair\", \"attributes\": {\"set\": \"$set\"}, \"files\": {\"original\": {\"path\": \"$set/orig_$i.png\", \"sha256\": \"$(sha $set/orig_$i.png)\"}, \"distorted\": {\"path\": \"$set/dist_$i.png\", \"sha256\": \"$(sha $set/dist_$i.png)\"}, \"pair\": {\"path\": \"$set/pair_$i.png\", \"sha256\": \"$(sha $set/pair_$i.png)\"}}}")
-    done
-    declare "ids_$set=$(IFS=,; echo "${ids[*]}")"
-  done
+  pair_set S1 48x32 0 "Texture "
+  pair_set S2 48x32 10 "Texture "
   prompt='"prompt": {"en": "Order the pairs from the least distorted (left) to the most distorted (right). Up to three pairs may share a column.", "fr": "Classez les paires de la moins déformée (à gauche) à la plus déformée (à droite). Jusqu'\''à trois paires peuvent partager une colonne."}'
   cprompt='"prompt": {"en": "Which criteria did you use for each pair?", "fr": "Quels critères avez-vous utilisés pour chaque paire ?"}'
   cat > study.json <<JSON
