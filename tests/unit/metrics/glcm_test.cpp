@@ -1,8 +1,12 @@
 // GLCM, displacement set and ACE: contracts and properties that the fixtures do not cover.
 #include <gtest/gtest.h>
 
+#include <mutex>
 #include <random>
+#include <set>
+#include <thread>
 
+#include "common/parallel.hpp"
 #include "glcm/pass_plan.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/metrics/ace.hpp"
@@ -120,6 +124,34 @@ TEST(Glcm, PassPlanCoversEachDisplacementOnce) {
       EXPECT_EQ(plan.size(), 14u);
     }
   }
+}
+
+// Batch mode runs pairs in parallel and each metric has its own parallel loops: a loop inside
+// another runs on its caller's thread, so the cores are not oversubscribed; a loop after the
+// outer one has finished uses threads again.
+TEST(ParallelFor, NestedLoopsRunOnTheCallingThread) {
+  using percept::metrics::detail::parallel_for;
+  std::mutex m;
+  std::set<std::thread::id> outer;
+  bool nested_elsewhere = false;
+  parallel_for(8, 2, [&](std::size_t) {
+    const auto self = std::this_thread::get_id();
+    parallel_for(4, 2, [&](std::size_t) {
+      std::lock_guard lock(m);
+      nested_elsewhere = nested_elsewhere || std::this_thread::get_id() != self;
+    });
+    std::lock_guard lock(m);
+    outer.insert(self);
+  });
+  EXPECT_FALSE(nested_elsewhere);
+  EXPECT_FALSE(percept::metrics::detail::inside_parallel_for());
+  std::set<std::thread::id> after;
+  parallel_for(64, 2, [&](std::size_t) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::lock_guard lock(m);
+    after.insert(std::this_thread::get_id());
+  });
+  EXPECT_EQ(after.size(), 2u);
 }
 
 TEST(Glcm, SetMatchesSingleMatricesForAnyThreadCount) {
