@@ -6,7 +6,9 @@
 
 namespace percept::metrics::detail {
 
-Plane to_plane(const LumaImage& image) { return Plane{image.width, image.height, image.pixels}; }
+Plane to_plane(const LumaImage& image) {
+  return Plane{image.width, image.height, PlaneValues(image.pixels.begin(), image.pixels.end())};
+}
 
 std::vector<double> gaussian_kernel(int taps, double sigma) {
   std::vector<double> k(static_cast<std::size_t>(taps));
@@ -24,7 +26,7 @@ std::vector<double> gaussian_kernel(int taps, double sigma) {
 Plane filter_valid(const Plane& in, const std::vector<double>& k) {
   const int n = static_cast<int>(k.size());
   const int ow = in.width - n + 1, oh = in.height - n + 1;
-  Plane h{ow, in.height, std::vector<double>(static_cast<std::size_t>(ow) * in.height)};
+  Plane h{ow, in.height, PlaneValues(static_cast<std::size_t>(ow) * in.height)};
   for (int r = 0; r < in.height; ++r) {
     const double* p = in.row(r);
     double* o = h.row(r);
@@ -34,7 +36,7 @@ Plane filter_valid(const Plane& in, const std::vector<double>& k) {
       o[c] = s;
     }
   }
-  Plane out{ow, oh, std::vector<double>(static_cast<std::size_t>(ow) * oh, 0.0)};
+  Plane out{ow, oh, PlaneValues(static_cast<std::size_t>(ow) * oh, 0.0)};
   for (int r = 0; r < oh; ++r) {
     double* o = out.row(r);
     for (int t = 0; t < n; ++t) {
@@ -47,7 +49,7 @@ Plane filter_valid(const Plane& in, const std::vector<double>& k) {
 
 Plane decimate(const Plane& in) {
   const int ow = (in.width + 1) / 2, oh = (in.height + 1) / 2;
-  Plane out{ow, oh, std::vector<double>(static_cast<std::size_t>(ow) * oh)};
+  Plane out{ow, oh, PlaneValues(static_cast<std::size_t>(ow) * oh)};
   for (int r = 0; r < oh; ++r)
     for (int c = 0; c < ow; ++c) out.row(r)[c] = in.row(2 * r)[2 * c];
   return out;

@@ -9,14 +9,19 @@
 #include <vector>
 
 #include "../common/parallel.hpp"
+#include "percept/metrics/large_buffer.hpp"
 #include "percept/metrics/luma_image.hpp"
 
 namespace percept::metrics::detail {
 
+// Plane storage: value-initialised like std::vector, on 2 MiB-aligned huge pages when large
+// (large_buffer.hpp: page faults were half the time of some metrics on 2048² images).
+using PlaneValues = std::vector<double, LargeBufferAllocator<double, true>>;
+
 struct Plane {
   int width = 0;
   int height = 0;
-  std::vector<double> v;
+  PlaneValues v;
   double* row(int y) { return v.data() + static_cast<std::size_t>(y) * width; }
   const double* row(int y) const { return v.data() + static_cast<std::size_t>(y) * width; }
 };

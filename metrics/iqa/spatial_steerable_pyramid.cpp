@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "../common/huge_pages.hpp"
 #include "../common/parallel.hpp"
 
 namespace percept::metrics::detail {
@@ -21,10 +20,10 @@ void check_fits(const Plane& in, const Filter2D& filt) {
                                 " filter");
 }
 
-// Large planes are advised for huge pages before the first touch (huge_pages.hpp: a 4 KiB page
-// fault costs ~10 µs under the hypervisor, more than the filtering of that page).
+// Large planes live on huge pages (PlaneValues: a 4 KiB page fault costs ~10 µs under the
+// hypervisor, more than the filtering of that page).
 Plane zeros(int width, int height) {
-  return {width, height, huge_page_vector<double>(static_cast<std::size_t>(width) * height)};
+  return {width, height, PlaneValues(static_cast<std::size_t>(width) * height)};
 }
 
 void add_into(Plane& acc, const Plane& p) {
@@ -38,7 +37,7 @@ Plane corr_dn_reflect1(const Plane& in, const Filter2D& filt, int step, unsigned
   const int f = filt.size, half = f / 2, w = in.width, h = in.height;
   // Columns padded once by reflection; rows are reflected through the row index.
   const int pw = w + 2 * half;
-  auto padded = huge_page_vector<double>(static_cast<std::size_t>(pw) * h);
+  auto padded = PlaneValues(static_cast<std::size_t>(pw) * h);
   for (int y = 0; y < h; ++y) {
     double* p = padded.data() + static_cast<std::size_t>(y) * pw;
     const double* r = in.row(y);

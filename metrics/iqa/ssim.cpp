@@ -28,7 +28,7 @@ std::array<double, 2> ssim_and_cs(const detail::Plane& x, const detail::Plane& y
 // 2×2 mean with MATLAB's 'symmetric' border (the last row/column repeats), then decimation.
 detail::Plane halve(const detail::Plane& in) {
   const int ow = (in.width + 1) / 2, oh = (in.height + 1) / 2;
-  detail::Plane out{ow, oh, std::vector<double>(static_cast<std::size_t>(ow) * oh)};
+  detail::Plane out{ow, oh, detail::PlaneValues(static_cast<std::size_t>(ow) * oh)};
   for (int r = 0; r < oh; ++r) {
     const double* a = in.row(2 * r);
     const double* b = in.row(std::min(2 * r + 1, in.height - 1));
@@ -44,7 +44,7 @@ detail::Plane halve(const detail::Plane& in) {
 // x(1:2:M-1, 1:2:N-1)): floor(size / 2), no border.
 detail::Plane halve_valid(const detail::Plane& in) {
   const int ow = in.width / 2, oh = in.height / 2;
-  detail::Plane out{ow, oh, std::vector<double>(static_cast<std::size_t>(ow) * oh)};
+  detail::Plane out{ow, oh, detail::PlaneValues(static_cast<std::size_t>(ow) * oh)};
   for (int r = 0; r < oh; ++r) {
     const double* a = in.row(2 * r);
     const double* b = in.row(2 * r + 1);

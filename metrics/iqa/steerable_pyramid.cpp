@@ -40,7 +40,7 @@ Plane real_idft(const Spectrum& s, int w, int h) {
       in.at<cv::Vec2d>(r, c) = {v.real(), v.imag()};
     }
   cv::idft(in, out, cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
-  Plane p{w, h, std::vector<double>(static_cast<std::size_t>(w) * h)};
+  Plane p{w, h, PlaneValues(static_cast<std::size_t>(w) * h)};
   for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c)
       p.v[static_cast<std::size_t>(r) * w + c] = out.at<cv::Vec2d>(r, c)[0];

@@ -10,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "../common/huge_pages.hpp"
 #include "percept/metrics/iqa.hpp"
 #include "plane.hpp"
 #include "spatial_steerable_pyramid.hpp"
@@ -64,7 +63,7 @@ BlockField estimate(const detail::Plane& ref, const detail::Plane& dist, int win
     for (int t = 0; t < winsize; ++t)
       cols[static_cast<std::size_t>(bx) * winsize + t] = reflect1(bx * M + M / 2 + t - half, w);
   // [row][bx][quantity]; huge pages: at the finest level this is 5/3 of the band's size.
-  auto rows = detail::huge_page_vector<double>(static_cast<std::size_t>(h) * f.bw * 5);
+  auto rows = detail::PlaneValues(static_cast<std::size_t>(h) * f.bw * 5);
   for (int y = 0; y < h; ++y) {
     const double* a = ref.row(y);
     const double* b = dist.row(y);

@@ -16,6 +16,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <span>
 
 #include "percept/core/errors.hpp"
 #include "percept/metrics/iqa.hpp"
@@ -25,13 +26,13 @@
 namespace percept::metrics {
 namespace {
 
-double mean(const std::vector<double>& v) {
+double mean(std::span<const double> v) {
   return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
 // Population standard deviation (MATLAB std(x, 1)); exactly 0 for a constant (whose rounded
 // mean need not equal the constant).
-double pstd(const std::vector<double>& v) {
+double pstd(std::span<const double> v) {
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   if (*lo == *hi) return 0;
   const double m = mean(v);
@@ -40,7 +41,7 @@ double pstd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size()));
 }
 
-double norm(const std::vector<double>& v) {
+double norm(std::span<const double> v) {
   double s = 0;
   for (double x : v) s += x * x;
   return std::sqrt(s);
@@ -58,7 +59,7 @@ struct Model {
   // Display model: pixel value (0..255) to luminance, (b + k v)^γ.
   double luminance(double v) const { return std::pow(std::max(0.0, p.b + p.k * v), p.gamma); }
 
-  std::vector<double> luminances(const std::vector<double>& v) const {
+  std::vector<double> luminances(std::span<const double> v) const {
     std::vector<double> out(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) out[i] = luminance(v[i]);
     return out;
@@ -122,7 +123,7 @@ double vsnr(const LumaImage& ref, const LumaImage& dist, const VsnrParams& p) {
   const Model model(p);
   // The display model is for 8-bit pixel values: other depths are scaled to 0..255.
   const double to8 = 255.0 / ref.peak();
-  detail::Plane x{ref.width, ref.height, ref.pixels}, y{dist.width, dist.height, dist.pixels};
+  detail::Plane x = detail::to_plane(ref), y = detail::to_plane(dist);
   for (auto& v : x.v) v *= to8;
   for (auto& v : y.v) v *= to8;
   if (x.v == y.v) return std::numeric_limits<double>::infinity();
@@ -139,7 +140,7 @@ double vsnr(const LumaImage& ref, const LumaImage& dist, const VsnrParams& p) {
 
   // The error image offset by the mean and stored as 8 bits, as vsnr.m does
   // (uint8(dst − src + mean(src)): rounded half away from zero, clamped to 0..255).
-  detail::Plane e{x.width, x.height, std::vector<double>(x.v.size())};
+  detail::Plane e{x.width, x.height, detail::PlaneValues(x.v.size())};
   for (std::size_t i = 0; i < e.v.size(); ++i)
     e.v[i] = std::clamp(std::round(y.v[i] - x.v[i] + mx), 0.0, 255.0);
   const double ce = pstd(model.luminances(e.v)) / ml;

@@ -72,11 +72,11 @@ struct Split {
 // One level: along rows (x) first, then along columns (y).
 Split analyse(const Plane& in) {
   const int w = (in.width + kTaps - 1) / 2, h = (in.height + kTaps - 1) / 2;
-  Plane lo{w, in.height, std::vector<double>(static_cast<std::size_t>(w) * in.height)};
+  Plane lo{w, in.height, PlaneValues(static_cast<std::size_t>(w) * in.height)};
   Plane hi = lo;
   for (int y = 0; y < in.height; ++y) analyse_line(in.row(y), in.width, 1, lo.row(y), hi.row(y), 1);
   auto columns = [&](const Plane& src, Plane& l, Plane& d) {
-    l = Plane{w, h, std::vector<double>(static_cast<std::size_t>(w) * h)};
+    l = Plane{w, h, PlaneValues(static_cast<std::size_t>(w) * h)};
     d = l;
     parallel_for(static_cast<std::size_t>(w), 0, [&](std::size_t x) {
       analyse_line(src.v.data() + x, in.height, w, l.v.data() + x, d.v.data() + x, w);

@@ -20,6 +20,7 @@
 using namespace percept::metrics;
 using detail::Filter2D;
 using detail::Plane;
+using detail::PlaneValues;
 
 namespace {
 
@@ -39,7 +40,7 @@ LumaImage image(const std::string& name) {
 Plane random_plane(int w, int h, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 255);
-  Plane p{w, h, std::vector<double>(static_cast<std::size_t>(w) * h)};
+  Plane p{w, h, PlaneValues(static_cast<std::size_t>(w) * h)};
   for (double& v : p.v) v = u(rng);
   return p;
 }
@@ -48,7 +49,7 @@ Plane random_plane(int w, int h, unsigned seed) {
 Plane texture(int w, int h, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0, 6);
-  Plane p{w, h, std::vector<double>(static_cast<std::size_t>(w) * h)};
+  Plane p{w, h, PlaneValues(static_cast<std::size_t>(w) * h)};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       p.row(y)[x] = 128 + 50 * std::sin(x * 0.21 + seed) * std::cos(y * 0.13) +
@@ -142,7 +143,7 @@ TEST(VifMetrixPyramid, CorrDnIsCorrelationWithReflect1Borders) {
       }
   }
   // Correlation, not convolution: an impulse comes out as the filter rotated by a half turn.
-  Plane delta{7, 7, std::vector<double>(49, 0.0)};
+  Plane delta{7, 7, PlaneValues(49, 0.0)};
   delta.row(3)[3] = 1;
   const Plane r = detail::corr_dn_reflect1(delta, f, 1);
   EXPECT_EQ(r.row(2)[2], 9);
@@ -249,7 +250,7 @@ TEST(VifMetrixPyramid, CollapseNearlyReconstructs) {
   }
   // A constant of 100 comes back within 1.5 (measured: max error 1.32, mean −0.17; lo0filt
   // passes DC with gain 0.99918 and lofilt's four polyphase parts differ by ≈ 4 %).
-  Plane flat{97, 89, std::vector<double>(97 * 89, 100.0)};
+  Plane flat{97, 89, PlaneValues(97 * 89, 100.0)};
   const Plane back = detail::spatial_collapse(detail::spatial_steerable_pyramid(flat, 4));
   double worst_flat = 0;
   for (double v : back.v) worst_flat = std::max(worst_flat, std::abs(v - 100));

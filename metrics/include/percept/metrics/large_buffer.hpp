@@ -1,9 +1,10 @@
 #pragma once
-// An allocator for large scratch buffers that are written right after allocation (quantised
-// images). Under a hypervisor each 4 KiB page fault costs ~10 µs: touching a fresh 8 MiB
-// buffer took 21 ms with 4 KiB pages, 5.5 ms with huge pages only where malloc's block
-// happened to be aligned, 0.5 ms when the whole buffer is 2 MiB-aligned huge pages. Elements
-// are default-initialised: `resize(n)` leaves them unspecified until written (no zeroing pass).
+// An allocator for large buffers that are written right after allocation (quantised images, the
+// quality metrics' planes). Under a hypervisor each 4 KiB page fault costs ~10 µs: touching a
+// fresh 8 MiB buffer took 21 ms with 4 KiB pages, 5.5 ms with huge pages only where malloc's
+// block happened to be aligned, 0.5 ms when the whole buffer is 2 MiB-aligned huge pages.
+// Zeroed = false: elements are default-initialised, so `resize(n)` leaves them unspecified
+// until written (no zeroing pass); true: value-initialised, as with std::allocator.
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -15,14 +16,18 @@
 
 namespace percept::metrics {
 
-template <class T>
+template <class T, bool Zeroed = false>
 struct LargeBufferAllocator {
   using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = LargeBufferAllocator<U, Zeroed>;
+  };
   static constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
   LargeBufferAllocator() = default;
   template <class U>
-  LargeBufferAllocator(const LargeBufferAllocator<U>&) noexcept {}
+  LargeBufferAllocator(const LargeBufferAllocator<U, Zeroed>&) noexcept {}
 
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
@@ -43,8 +48,11 @@ struct LargeBufferAllocator {
   }
 
   template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
+  void construct(U* p) noexcept(noexcept(U())) {
+    if constexpr (Zeroed)
+      ::new (static_cast<void*>(p)) U();
+    else
+      ::new (static_cast<void*>(p)) U;
   }
   template <class U, class... Args>
   void construct(U* p, Args&&... args) {
