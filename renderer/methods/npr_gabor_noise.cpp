@@ -5,13 +5,58 @@
 #include <complex>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "percept/render/patterns/random.hpp"
 
 namespace percept::render {
 namespace {
 constexpr double pi = std::numbers::pi;
+
+// A vertex of a triangle clipped in clip space, with its barycentric coordinates (b1, b2) in the
+// original triangle (clip coordinates are affine in the object position, so are they).
+struct ClipVertex {
+  Vec4 c;
+  double b1, b2;
+};
+
+// Signed distance to the frustum plane k (0 near, 1–4 the sides): inside where ≥ 0.
+double plane_distance(const Vec4& c, int k) {
+  switch (k) {
+    case 0:
+      return c.z() + c.w();
+    case 1:
+      return c.w() + c.x();
+    case 2:
+      return c.w() - c.x();
+    case 3:
+      return c.w() + c.y();
+    default:
+      return c.w() - c.y();
+  }
 }
+
+// The part of the triangle inside the view frustum (Sutherland–Hodgman in clip space): what
+// its points can be seen in. Nothing when it lies outside.
+std::vector<ClipVertex> clip_to_frustum(const Vec4 (&clip)[3]) {
+  std::vector<ClipVertex> poly = {{clip[0], 0, 0}, {clip[1], 1, 0}, {clip[2], 0, 1}}, next;
+  for (int k = 0; k < 5 && !poly.empty(); ++k) {
+    next.clear();
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const ClipVertex& a = poly[i];
+      const ClipVertex& b = poly[(i + 1) % poly.size()];
+      const double da = plane_distance(a.c, k), db = plane_distance(b.c, k);
+      if (da >= 0) next.push_back(a);
+      if ((da >= 0) != (db >= 0)) {
+        const double t = da / (da - db);
+        next.push_back({a.c + t * (b.c - a.c), a.b1 + t * (b.b1 - a.b1), a.b2 + t * (b.b2 - a.b2)});
+      }
+    }
+    std::swap(poly, next);
+  }
+  return poly;
+}
+}  // namespace
 
 LodWeights lod_weights(double n) {
   LodWeights lod;
@@ -73,20 +118,30 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
     const Mesh& mesh = *scene.objects[o].mesh;
     for (std::uint32_t tri = 0; tri < mesh.triangle_count(); ++tri) {
       Vec4 clip[3];
-      Eigen::Vector2d w[3];
-      bool behind = false;
       for (int v = 0; v < 3; ++v) {
         const auto& q = mesh.positions[mesh.indices[3 * tri + static_cast<std::uint32_t>(v)]];
         clip[v] = mvp * Vec4(q[0], q[1], q[2], 1.0);
-        if (clip[v].w() <= 0) behind = true;
-        w[v] = Eigen::Vector2d((clip[v].x() / clip[v].w() * 0.5 + 0.5) * scene.width,
-                               (clip[v].y() / clip[v].w() * 0.5 + 0.5) * scene.height);
       }
-      if (behind) continue;
-      const double area =
-          0.5 * ((w[1] - w[0]).x() * (w[2] - w[0]).y() - (w[1] - w[0]).y() * (w[2] - w[0]).x());
-      if (!(area > 0)) continue;  // back-facing or degenerate: emits nothing
-      const LodWeights lod = lod_weights(lambda * area);
+      // The triangle's points are uniform over it in object space; count them so that the part
+      // inside the view frustum (screen area A, fraction f of the triangle) receives λ A of
+      // them: λ A / f in all. f = 1 and A the projected area when it lies inside. Clipping
+      // keeps triangles that cross the near plane (a ground plane under the camera) and is
+      // continuous as the camera moves, so the count, and the LOD weights, change smoothly.
+      const auto poly = clip_to_frustum(clip);
+      if (poly.size() < 3) continue;
+      double area = 0, fraction = 0;
+      for (std::size_t i = 0; i < poly.size(); ++i) {
+        const ClipVertex& a = poly[i];
+        const ClipVertex& b = poly[(i + 1) % poly.size()];
+        const double ax = (a.c.x() / a.c.w() * 0.5 + 0.5) * scene.width;
+        const double ay = (a.c.y() / a.c.w() * 0.5 + 0.5) * scene.height;
+        const double bx = (b.c.x() / b.c.w() * 0.5 + 0.5) * scene.width;
+        const double by = (b.c.y() / b.c.w() * 0.5 + 0.5) * scene.height;
+        area += 0.5 * (ax * by - bx * ay);
+        fraction += a.b1 * b.b2 - b.b1 * a.b2;  // shoelace: 1 for the whole triangle
+      }
+      if (!(area > 0) || !(fraction > 0)) continue;  // back-facing or degenerate: nothing
+      const LodWeights lod = lod_weights(lambda * area / std::min(1.0, fraction));
       const std::uint64_t count = std::min(lod.count, settings.max_points_per_triangle);
       const auto stream = triangle_points(seed, o, tri, count, settings.gabor);
       for (std::uint64_t k = 0; k < count; ++k) {
@@ -97,8 +152,10 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
         SurfacePoint p;
         p.x = (c.x() / c.w() * 0.5 + 0.5) * scene.width;
         p.y = scene.height - (c.y() / c.w() * 0.5 + 0.5) * scene.height;
-        // A kernel whose own pixel is off screen never passes its visibility test: keep none
-        // (a huge triangle mostly off screen would otherwise hold millions of dead points).
+        // A kernel whose own pixel is off screen (or behind the near plane) never passes its
+        // visibility test: keep none (a huge triangle mostly off screen would otherwise hold
+        // millions of dead points).
+        if (!(plane_distance(c, 0) >= 0 && c.w() > 0)) continue;
         if (!(p.x >= 0 && p.y >= 0 && p.x < scene.width && p.y < scene.height)) continue;
         p.depth = c.w();
         p.object = static_cast<std::uint32_t>(o + 1);

@@ -2,6 +2,7 @@
 // frequency constant over a 16× zoom, no jump at power-of-two crossings of N, splatting against
 // the procedural reference (no truncation, exact per-kernel visibility).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -245,6 +246,44 @@ Scene lit_plane(double roll, double diffuse) {
 std::vector<double> npr_on(const Scene& scene, const NprGaborSettings& s, std::uint64_t seed) {
   const auto gb = id_buffers(scene, 0);
   return npr_gabor_render(npr_gabor_points(scene, 0, s, seed), gb, s);
+}
+
+// A ground plane the camera stands on, as 2 triangles or as 32×32 quads: the big triangles
+// reach behind the camera, so they are clipped to the view frustum instead of dropped (which
+// left the whole floor blank), and their kernel count follows the visible part.
+Scene ground(int subdivisions) {
+  char json[1024];
+  std::snprintf(json, sizeof json, R"({"name": "ground", "resolution": [128, 96],
+    "camera": {"eye": [0, 1.5, 0], "target": [0, 0, -2], "fov": 35, "near": 0.05, "far": 200},
+    "objects": [{"name": "plane", "mesh": {"type": "plane", "size": [60, 60],
+                 "subdivisions": %d}}]})",
+                subdivisions);
+  return scene_from(json);
+}
+
+TEST(NprGabor, TrianglesCrossingTheNearPlaneAreClippedNotDropped) {
+  gl_context();
+  const auto s = settings();
+  auto halves = [&](int subdivisions) {
+    std::array<double, 2> var{0, 0};
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const auto n = npr_on(ground(subdivisions), s, seed);
+      for (std::size_t i = 0; i < n.size(); ++i) var[i < n.size() / 2 ? 0 : 1] += n[i] * n[i];
+    }
+    return var;
+  };
+  const auto whole = halves(1), fine = halves(32);
+  std::printf(
+      "ground plane pattern energy (top, bottom half): 2 triangles %.1f %.1f, 32x32 quads "
+      "%.1f %.1f\n",
+      whole[0], whole[1], fine[0], fine[1]);
+  for (int h = 0; h < 2; ++h) {
+    EXPECT_GT(fine[h], 0.0);
+    // Uniform points in object space put more kernels per pixel far away than near: the big
+    // triangles' pattern is stronger at the top, weaker at the bottom, within a factor 4.
+    EXPECT_GT(whole[h], 0.25 * fine[h]) << "half " << h;
+    EXPECT_LT(whole[h], 4.0 * fine[h]) << "half " << h;
+  }
 }
 
 TEST(NprGabor, OrientationFollowsTheProjectedDirectionField) {

@@ -14,8 +14,9 @@
 
 namespace percept::render {
 
-// Bumped whenever a change to the renderer changes its output (2: DST samples with textureGrad).
-inline constexpr const char* kRendererRevision = "percept-render/2";
+// Bumped whenever a change to the renderer changes its output (2: DST samples with textureGrad;
+// 3: NPR Gabor clips triangles to the view frustum).
+inline constexpr const char* kRendererRevision = "percept-render/3";
 
 std::string config_hash(const Scene& scene);
 
