@@ -196,28 +196,24 @@ std::vector<std::vector<Glcm>> glcm_sets(const std::vector<QuantisedImage>& imag
     if (!img.levels || img.levels->size() != static_cast<std::size_t>(img.width) * img.height)
       throw UsageError("the quantised image does not hold width × height values");
     out[i].resize(displacements.size());
-    std::vector<std::size_t> order;
     for (std::size_t k = 0; k < displacements.size(); ++k) {
       const auto r = pair_range(img.width, img.height, displacements[k]);  // fail before work
       out[i][k].levels = levels;
       out[i][k].pairs = r.count();
       out[i][k].counts.assign(cells, 0);
-      order.push_back(k);
     }
     if (detail::triple_passes_pay(levels, img.width, img.height)) {
       if (plan.empty()) plan = detail::plan_passes(displacements);
       for (const auto& p : plan) {
-        if (p.second == detail::Pass::none)
-          tasks.push_back({i, 0, {p.first}, true});
-        else if (p.between == detail::Pass::none)
-          tasks.push_back({i, 0, {p.first, p.second}, true});
-        else
-          tasks.push_back({i, 0, {p.first, p.second, p.between}, true});
+        Task task{i, 0, {p.first}, true};
+        for (std::size_t k : {p.second, p.between})  // `between` only with `second`
+          if (k != detail::Pass::none) task.members.push_back(k);
+        tasks.push_back(std::move(task));
       }
       continue;
     }
     std::map<int, std::vector<std::size_t>> by_dy;
-    for (std::size_t k : order) by_dy[displacements[k].dy].push_back(k);
+    for (std::size_t k = 0; k < displacements.size(); ++k) by_dy[displacements[k].dy].push_back(k);
     // At most 9 matrices per task keeps a task's counters in L1/L2 up to G = 64.
     for (auto& [dy, members] : by_dy)
       for (std::size_t s = 0; s < members.size(); s += 9)

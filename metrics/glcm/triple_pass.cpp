@@ -114,6 +114,7 @@ void count_triple_pass(const std::uint16_t* q, int width, int height, int levels
       encode(a, b1, b2, n, outer, inner, code.data());
       tally(code.data(), n, bits, g, table.data(), m1, m2, m12);
     }
+    // The marginals: table[a][b1][b2] summed over b2 (m1), b1 (m2) and a (m12).
     for (std::size_t i = 0; i < g; ++i)
       for (std::size_t j = 0; j < g; ++j) {
         const std::size_t base = (i << (2 * bits)) | (j << bits);
@@ -122,15 +123,10 @@ void count_triple_pass(const std::uint16_t* q, int width, int height, int levels
           const std::uint64_t c = table[base + k];
           row += c;
           if (m2) m2[i * g + k] += c;
+          if (m12) m12[j * g + k] += c;
         }
         m1[i * g + j] += row;
       }
-    if (m12)
-      for (std::size_t i = 0; i < g; ++i)
-        for (std::size_t j = 0; j < g; ++j) {
-          const std::uint8_t* t = table.data() + ((i << (2 * bits)) | (j << bits));
-          for (std::size_t k = 0; k < g; ++k) m12[j * g + k] += t[k];
-        }
   }
   count_outside(q, width, levels, d1, r1, both, m1);
   if (m2) count_outside(q, width, levels, d2, r2, both, m2);

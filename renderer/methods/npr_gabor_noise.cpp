@@ -129,15 +129,16 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
       // continuous as the camera moves, so the count, and the LOD weights, change smoothly.
       const auto poly = clip_to_frustum(clip);
       if (poly.size() < 3) continue;
+      auto window = [&](const Vec4& c) {  // window position, y up
+        return Eigen::Vector2d((c.x() / c.w() * 0.5 + 0.5) * scene.width,
+                               (c.y() / c.w() * 0.5 + 0.5) * scene.height);
+      };
       double area = 0, fraction = 0;
       for (std::size_t i = 0; i < poly.size(); ++i) {
         const ClipVertex& a = poly[i];
         const ClipVertex& b = poly[(i + 1) % poly.size()];
-        const double ax = (a.c.x() / a.c.w() * 0.5 + 0.5) * scene.width;
-        const double ay = (a.c.y() / a.c.w() * 0.5 + 0.5) * scene.height;
-        const double bx = (b.c.x() / b.c.w() * 0.5 + 0.5) * scene.width;
-        const double by = (b.c.y() / b.c.w() * 0.5 + 0.5) * scene.height;
-        area += 0.5 * (ax * by - bx * ay);
+        const Eigen::Vector2d wa = window(a.c), wb = window(b.c);
+        area += 0.5 * (wa.x() * wb.y() - wb.x() * wa.y());
         fraction += a.b1 * b.b2 - b.b1 * a.b2;  // shoelace: 1 for the whole triangle
       }
       if (!(area > 0) || !(fraction > 0)) continue;  // back-facing or degenerate: nothing
@@ -149,13 +150,14 @@ std::vector<SurfacePoint> npr_gabor_points(const Scene& scene, double t,
         const double b1 = t.b1, b2 = t.b2, b0 = 1 - b1 - b2;
         // Barycentric in clip space (affine in the object position): exactly on the surface.
         const Vec4 c = b0 * clip[0] + b1 * clip[1] + b2 * clip[2];
-        SurfacePoint p;
-        p.x = (c.x() / c.w() * 0.5 + 0.5) * scene.width;
-        p.y = scene.height - (c.y() / c.w() * 0.5 + 0.5) * scene.height;
         // A kernel whose own pixel is off screen (or behind the near plane) never passes its
         // visibility test: keep none (a huge triangle mostly off screen would otherwise hold
         // millions of dead points).
         if (!(plane_distance(c, 0) >= 0 && c.w() > 0)) continue;
+        const Eigen::Vector2d at = window(c);
+        SurfacePoint p;
+        p.x = at.x();
+        p.y = scene.height - at.y();
         if (!(p.x >= 0 && p.y >= 0 && p.x < scene.width && p.y < scene.height)) continue;
         p.depth = c.w();
         p.object = static_cast<std::uint32_t>(o + 1);
