@@ -10,16 +10,13 @@
 #include "percept/metrics/registry.hpp"
 
 namespace percept::metrics {
-namespace {
 
-std::string text_cell(const std::string& s) {
+std::string csv_cell(const std::string& s) {
   if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
   std::string quoted = "\"";
   for (char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
 }
-
-}  // namespace
 
 std::string format_number(double v) {
   if (std::isnan(v)) return "nan";
@@ -65,10 +62,10 @@ void write_csv(const std::filesystem::path& file, const BatchTable& table) {
   std::ofstream out(file, std::ios::binary);
   if (!out) throw RuntimeError("cannot write '" + file.string() + "'");
   out << "id,group";
-  for (const auto& m : table.metrics) out << ',' << text_cell(m);
+  for (const auto& m : table.metrics) out << ',' << csv_cell(m);
   out << '\n';
   for (std::size_t i = 0; i < table.items.size(); ++i) {
-    out << text_cell(table.items[i].id) << ',' << text_cell(table.items[i].group);
+    out << csv_cell(table.items[i].id) << ',' << csv_cell(table.items[i].group);
     for (double v : table.values[i]) out << ',' << format_number(v);
     out << '\n';
   }

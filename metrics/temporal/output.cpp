@@ -15,13 +15,6 @@ namespace {
 
 nlohmann::json jnum(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 std::ofstream open(const fs::path& file) {
   std::ofstream out(file);
   if (!out) throw RuntimeError("cannot write '" + file.string() + "'");
