@@ -107,4 +107,23 @@ inline Spectrum spectrum(const std::vector<double>& image, int width, int height
   return s;
 }
 
+// Dominant orientation (radians mod π, image x right, y down) of the DFT of a width × height
+// image (cv::dft's complex output): half the angle of the power-weighted mean of e^(2iφ) over
+// the frequencies at least `min_frequency` cycles per pixel from DC (DC always left out).
+inline double spectrum_orientation(const cv::Mat& spectrum, double min_frequency = 0) {
+  const int w = spectrum.cols, h = spectrum.rows;
+  double c = 0, s = 0;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const double fu = (u <= w / 2 ? u : u - w) / static_cast<double>(w);
+      const double fv = (v <= h / 2 ? v : v - h) / static_cast<double>(h);
+      if ((fu == 0 && fv == 0) || std::hypot(fu, fv) < min_frequency) continue;
+      const auto z = spectrum.at<cv::Vec2d>(v, u);
+      const double p = z[0] * z[0] + z[1] * z[1], a = 2 * std::atan2(fv, fu);
+      c += p * std::cos(a);
+      s += p * std::sin(a);
+    }
+  return 0.5 * std::atan2(s, c);
+}
+
 }  // namespace percept::render::methods_test

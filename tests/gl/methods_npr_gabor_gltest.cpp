@@ -205,8 +205,8 @@ TEST(NprGabor, VisibilityTestsAreSwitchable) {
   }
 }
 
-// Dominant orientation (radians, mod π, image x right, y down) of a crop's power spectrum: half
-// the angle of the power-weighted mean of e^(2iφ).
+// Dominant orientation (radians, mod π, image x right, y down) of a Hann-windowed central
+// size × size crop.
 double dominant_orientation(const std::vector<double>& n, int width, int height, int size) {
   cv::Mat crop(size, size, CV_64F);
   const int x0 = (width - size) / 2, y0 = (height - size) / 2;
@@ -217,17 +217,7 @@ double dominant_orientation(const std::vector<double>& n, int width, int height,
                               std::pow(std::sin(M_PI * (y + 0.5) / size), 2);
   cv::Mat f;
   cv::dft(crop, f, cv::DFT_COMPLEX_OUTPUT);
-  double c = 0, s = 0;
-  for (int v = 0; v < size; ++v)
-    for (int u = 0; u < size; ++u) {
-      const auto z = f.at<cv::Vec2d>(v, u);
-      const double fu = u <= size / 2 ? u : u - size, fv = v <= size / 2 ? v : v - size;
-      if (fu == 0 && fv == 0) continue;
-      const double p = z[0] * z[0] + z[1] * z[1], phi = std::atan2(fv, fu);
-      c += p * std::cos(2 * phi);
-      s += p * std::sin(2 * phi);
-    }
-  return 0.5 * std::atan2(s, c);
+  return spectrum_orientation(f);
 }
 
 // A plane facing the camera at distance 2, turned by `roll` degrees about the view axis, lit

@@ -37,18 +37,8 @@ double dominant_orientation(const Frame& f) {
     }
   cv::Mat spectrum;
   cv::dft(image, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  double c = 0, s = 0;
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      const auto z = spectrum.at<cv::Vec2d>(v, u);
-      const double fu = (u <= w / 2 ? u : u - w) / static_cast<double>(w);
-      const double fv = -(v <= h / 2 ? v : v - h) / static_cast<double>(h);  // y up
-      if (std::hypot(fu, fv) < 0.06) continue;  // the mask's own low frequencies
-      const double p = z[0] * z[0] + z[1] * z[1], a = 2 * std::atan2(fv, fu);
-      c += p * std::cos(a);
-      s += p * std::sin(a);
-    }
-  double degrees = 0.5 * std::atan2(s, c) * 180 / M_PI;
+  // Without the mask's own low frequencies; negated: counter-clockwise with y up.
+  const double degrees = -spectrum_orientation(spectrum, 0.06) * 180 / M_PI;
   return degrees < 0 ? degrees + 180 : degrees;
 }
 
