@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <random>
 
+#include "percept/render/patterns/fractalization_stimuli.hpp"
 #include "percept/render/patterns/fractalize.hpp"
 #include "percept/render/patterns/gabor_noise.hpp"
 #include "percept/render/patterns/gallery.hpp"
-#include "percept/render/patterns/study.hpp"
 
 namespace pt = percept::render::patterns;
 namespace fs = std::filesystem;
@@ -42,18 +42,19 @@ static void BM_Fractalize512(benchmark::State& state) {
 BENCHMARK(BM_Fractalize512)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 static void BM_BuildBothSets512(benchmark::State& state) {
-  pt::StudyConfig config;
+  pt::FractalizationConfig config;
   config.sets = {{"S1", 2009, 1}, {"S2", 2011, 2}};
   config.classes = pt::all_classes();
   config.config_hash = "bench";
   std::random_device rd;
   const fs::path out = fs::temp_directory_path() / ("percept_bench_study_" + std::to_string(rd()));
-  pt::StudyBuildOptions options;
+  pt::FractalizationBuildOptions options;
   options.out = out;
   options.force = true;
   options.contact_sheet = false;
   options.threads = static_cast<unsigned>(state.range(0));
-  for (auto _ : state) benchmark::DoNotOptimize(pt::build_study(config, options).built);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(pt::build_fractalization_stimuli(config, options).built);
   fs::remove_all(out);
 }
 BENCHMARK(BM_BuildBothSets512)

@@ -8,12 +8,12 @@
 #include "percept/core/json_output.hpp"
 #include "percept/core/log.hpp"
 #include "percept/core/progress.hpp"
+#include "percept/core/sha256.hpp"
 #include "percept/render/patterns/contact_sheet.hpp"
+#include "percept/render/patterns/fractalization_stimuli.hpp"
 #include "percept/render/patterns/fractalize.hpp"
 #include "percept/render/patterns/gallery.hpp"
 #include "percept/render/patterns/image_io.hpp"
-#include "percept/core/sha256.hpp"
-#include "percept/render/patterns/study.hpp"
 #include "percept/render/patterns/tileability.hpp"
 #include "verbs.hpp"
 
@@ -160,8 +160,8 @@ struct StudyArgs {
 
 void run_study(const StudyArgs& a) {
   const auto start = std::chrono::steady_clock::now();
-  const pt::StudyConfig config = pt::load_study_config(a.config);
-  pt::StudyBuildOptions options;
+  const pt::FractalizationConfig config = pt::load_fractalization_config(a.config);
+  pt::FractalizationBuildOptions options;
   options.out = a.out.empty() ? fs::path("var") / "stimuli" / config.study_id : fs::path(a.out);
   options.force = a.force;
   options.contact_sheet = !a.no_contact_sheet;
@@ -169,7 +169,7 @@ void run_study(const StudyArgs& a) {
   std::size_t total = config.sets.size() * config.classes.size() + config.textures.size();
   Progress progress("fractalize study", total);
   options.tick = [&progress] { progress.tick(); };
-  const pt::StudyBuildResult r = pt::build_study(config, options);
+  const pt::FractalizationBuildResult r = pt::build_fractalization_stimuli(config, options);
   progress.finish();
   const double seconds = seconds_since(start);
   json result = {{"manifest", r.manifest.string()},

@@ -9,7 +9,7 @@ target_sources(percept_render PRIVATE
   image_io.cpp
   tileability.cpp
   contact_sheet.cpp
-  study.cpp
+  fractalization_stimuli.cpp
   gallery.cpp
   media/media_common.cpp
   media/pigments.cpp

@@ -14,7 +14,7 @@
 #include "percept/core/sha256.hpp"
 #include "percept/core/version.hpp"
 #include "percept/metrics/batch.hpp"
-#include "percept/render/patterns/study.hpp"
+#include "percept/render/patterns/fractalization_stimuli.hpp"
 #include "percept/render/render.hpp"
 #include "percept/server/study.hpp"
 #include "protocol.hpp"
@@ -213,7 +213,7 @@ void update_metrics(const StudyConfig& config, const BuildOptions& options, cons
 
 void build_fractalization(const StudyConfig& config, const BuildOptions& options,
                           BuildResult& result, json& items, std::string& hash_input) {
-  pt::StudyConfig stimuli = pt::load_study_config(config.file);
+  pt::FractalizationConfig stimuli = pt::load_fractalization_config(config.file);
   if (stimuli.study_id != config.study_id)
     throw ConfigError(config.file.string() + ": study_id differs from the stimuli's");
   if (options.preview < 1.0) {
@@ -223,7 +223,7 @@ void build_fractalization(const StudyConfig& config, const BuildOptions& options
     stimuli.pair_gap =
         std::max(2, static_cast<int>(std::lround(stimuli.pair_gap * options.preview)));
   }
-  pt::StudyBuildOptions o;
+  pt::FractalizationBuildOptions o;
   o.out = options.out;
   o.force = options.force;
   o.threads = options.threads;
@@ -231,7 +231,7 @@ void build_fractalization(const StudyConfig& config, const BuildOptions& options
                     stimuli.sets.size() * stimuli.classes.size() + stimuli.textures.size());
   o.tick = [&progress] { progress.tick(); };
   const auto start = Clock::now();
-  const auto built = pt::build_study(stimuli, o);
+  const auto built = pt::build_fractalization_stimuli(stimuli, o);
   progress.finish();
   result.render_seconds += since(start);
   result.built = built.built;

@@ -1,9 +1,10 @@
 #pragma once
 // A study config (stimuli_configs/*_study.json, region_methods_*.json; docs/studies.md): one
 // file that says what a study shows and how it is run. Either `stimuli` (the fractalization
-// pairs of thesis chapter 10, read by percept_render's patterns::load_study_config) or `scenes`
-// rendered with a list of methods (chapter 11), plus the `protocol` (a study definition whose
-// ranking tasks name the items that the build writes). Errors name the file, line and JSON path.
+// pairs of thesis chapter 10, read by percept_render's patterns::load_fractalization_config) or
+// `scenes` rendered with a list of methods (chapter 11), plus the `protocol` (a study definition
+// whose ranking tasks name the items that the build writes). Errors name the file, line and JSON
+// path.
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -20,7 +20,7 @@ namespace percept::render::patterns {
 // that stale stimuli are rebuilt.
 inline constexpr const char* kStimuliGeneratorVersion = "percept-stimuli/1";
 
-struct StudySet {
+struct StimulusSet {
   std::string name;  // "S1", "S2"
   std::uint64_t seed = 1;
   int variant = 1;
@@ -34,14 +34,14 @@ struct UserTexture {
   bool tileable = false;       // false: mirrored repeat when minifying
 };
 
-struct StudyConfig {
+struct FractalizationConfig {
   std::string study_id = "fractalization";
   int size = 512;
   int bits = 8;
   int pair_gap = 16;
   float pair_background = 1.0f;
   FractalizeOptions fractalization;
-  std::vector<StudySet> sets;
+  std::vector<StimulusSet> sets;
   std::vector<MediumClass> classes;
   std::vector<UserTexture> textures;
   std::string config_hash;  // sha256 of the canonical config and the generator version
@@ -49,13 +49,13 @@ struct StudyConfig {
 
 // Reads the "study_id" and "stimuli" keys of a study config (other top-level keys belong to the
 // study protocol and are left to their readers). Errors name the file, line and JSON path.
-StudyConfig load_study_config(const std::filesystem::path& file);
+FractalizationConfig load_fractalization_config(const std::filesystem::path& file);
 
 // The texture seed of a gallery set: the same (seed, variant) in `gallery` and `study` gives
 // the same textures.
 std::uint64_t set_seed(std::uint64_t seed, int variant);
 
-struct StudyBuildOptions {
+struct FractalizationBuildOptions {
   std::filesystem::path out;
   bool force = false;          // rebuild every item
   bool contact_sheet = true;   // out/contact_sheet.png: originals and fractalized, per set
@@ -63,14 +63,15 @@ struct StudyBuildOptions {
   std::function<void()> tick;  // called once per item (from the worker threads)
 };
 
-struct StudyBuildResult {
+struct FractalizationBuildResult {
   int built = 0;
   int skipped = 0;
   std::filesystem::path manifest;
   nlohmann::json manifest_json;
 };
 
-StudyBuildResult build_study(const StudyConfig& config, const StudyBuildOptions& options);
+FractalizationBuildResult build_fractalization_stimuli(const FractalizationConfig& config,
+                                                       const FractalizationBuildOptions& options);
 
 // The manifest version string: "0.1.0 (git abc123)".
 std::string percept_version_string();

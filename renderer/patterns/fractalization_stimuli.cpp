@@ -1,4 +1,4 @@
-#include "percept/render/patterns/study.hpp"
+#include "percept/render/patterns/fractalization_stimuli.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -30,10 +30,10 @@ std::string percept_version_string() {
   return std::string(percept::version()) + " (git " + percept::git_hash() + ")";
 }
 
-StudyConfig load_study_config(const fs::path& file) {
+FractalizationConfig load_fractalization_config(const fs::path& file) {
   const config::Document doc = config::Document::load_file(file);
   config::Node root = doc.root();
-  StudyConfig c;
+  FractalizationConfig c;
   c.study_id = root.string("study_id", "fractalization");
   config::Node stimuli = root.object("stimuli");
   c.size = static_cast<int>(stimuli.integer("size", 512));
@@ -61,7 +61,7 @@ StudyConfig load_study_config(const fs::path& file) {
     p->finish();
   }
   for (config::Node s : stimuli.array("sets")) {
-    StudySet set;
+    StimulusSet set;
     set.name = s.string("name");
     // The name is a folder of the output: letters, digits, '-' and '_' only.
     if (set.name.empty() ||
@@ -75,7 +75,7 @@ StudyConfig load_study_config(const fs::path& file) {
     set.variant = static_cast<int>(s.integer("variant"));
     if (set.variant != 1 && set.variant != 2)
       s.fail_at("variant", "variant must be 1 (the S1 exemplars) or 2 (the S2 exemplars)");
-    for (const StudySet& other : c.sets)
+    for (const StimulusSet& other : c.sets)
       if (other.name == set.name) s.fail_at("name", "set '" + set.name + "' is defined twice");
     s.finish();
     c.sets.push_back(set);
@@ -103,7 +103,7 @@ StudyConfig load_study_config(const fs::path& file) {
       if (u.file.is_relative()) u.file = file.parent_path() / u.file;
       u.tileable = t.boolean("tileable");
       bool known = false;
-      for (const StudySet& s : c.sets) known = known || s.name == u.set;
+      for (const StimulusSet& s : c.sets) known = known || s.name == u.set;
       if (!known) t.fail_at("set", "set '" + u.set + "' is not one of the study's sets");
       if (!fs::exists(u.file))
         t.fail_at("file", "texture '" + u.file.string() + "' does not exist");
@@ -152,14 +152,14 @@ json fractalization_json(const FractalizeOptions& f) {
           {"minification", "area"}};
 }
 
-std::vector<Item> plan(const StudyConfig& c) {
+std::vector<Item> plan(const FractalizationConfig& c) {
   std::vector<Item> items;
   const json common = {{"generator", kStimuliGeneratorVersion},
                        {"size", c.size},
                        {"bits", c.bits},
                        {"pair", {{"gap", c.pair_gap}, {"background", c.pair_background}}},
                        {"fractalization", fractalization_json(c.fractalization)}};
-  for (const StudySet& set : c.sets) {
+  for (const StimulusSet& set : c.sets) {
     for (MediumClass medium : c.classes) {
       Item it;
       it.group = class_name(medium);
@@ -244,12 +244,13 @@ json read_previous_manifest(const fs::path& file) {
 
 }  // namespace
 
-StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& options) {
+FractalizationBuildResult build_fractalization_stimuli(const FractalizationConfig& c,
+                                                       const FractalizationBuildOptions& options) {
   const fs::path out = options.out;
   fs::create_directories(out);
   const fs::path manifest_path = out / "manifest.json";
   const json previous = options.force ? json::object() : read_previous_manifest(manifest_path);
-  StudyBuildResult result;
+  FractalizationBuildResult result;
   const std::vector<Item> plan_items = plan(c);
   const std::size_t n = plan_items.size();
   std::vector<json> built_items(n);
@@ -332,7 +333,7 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
                      read_gray(out / files["distorted"]["path"].get<std::string>())};
     }
     std::vector<std::vector<const Image*>> rows;
-    for (const StudySet& set : c.sets) {
+    for (const StimulusSet& set : c.sets) {
       std::vector<const Image*> top, bottom;
       for (std::size_t i = 0; i < n; ++i) {
         if (plan_items[i].set != set.name) continue;
