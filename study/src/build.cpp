@@ -333,7 +333,7 @@ BuildResult build(const StudyConfig& config, const BuildOptions& options) {
   if (config.kind == StudyKind::items)
     update_metrics(config, options, items, result.manifest, result);
   result.study = options.out / "study.json";
-  write_text(result.study, study_definition(config).dump(1) + "\n");
+  write_text(result.study, study_definition(config, options.preview).dump(1) + "\n");
   // The server's own reader checks the definition against the manifest: item ids, files, texts.
   server::load_study(options.out);
   result.seconds = since(start);

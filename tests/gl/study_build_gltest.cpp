@@ -133,8 +133,13 @@ TEST_F(StudyBuildGLTest, BuildsSkipsAndWritesWhatServeReads) {
 }
 
 TEST_F(StudyBuildGLTest, PreviewScalesResolutionFramesAndPattern) {
+  json definition = protocol({"ball_still", "ball"});
+  definition["display"] = {{"min_viewport", {1000, 601}}};
+  write("protocol.json", definition.dump());
   const auto r = build(config_, {"--preview", "0.5"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The window a preview needs shrinks with its stimuli (rounded to whole CSS pixels).
+  EXPECT_EQ(read_json(dir_ / "out/study.json")["display"]["min_viewport"], json({500, 301}));
   const json manifest = read_json(dir_ / "out/manifest.json");
   for (const auto& item : manifest["items"]) {
     EXPECT_EQ(item["attributes"]["width"], 32);
