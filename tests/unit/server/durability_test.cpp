@@ -4,12 +4,10 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
-#include <atomic>
-#include <mutex>
 #include <random>
 #include <set>
 
-#include "study_client.hpp"
+#include "answers_until_killed.hpp"
 
 namespace percept::test {
 namespace {
@@ -38,53 +36,10 @@ TEST(Durability, EveryConfirmedAnswerSurvivesSigkill) {
   const fs::path db = work / "db.sqlite";
   std::mt19937 rng(std::random_device{}());
   std::set<std::string> confirmed;
-  std::mutex mutex;
-  constexpr int rounds = 4, clients = 12;
+  constexpr int rounds = 4;
   for (int round = 0; round < rounds; ++round) {
     auto server = std::make_unique<ServerProcess>(work / "study", db, work);
-    const unsigned short port = server->port;
-    std::atomic<bool> stop{false};
-    std::atomic<int> acked{0};
-    std::vector<std::thread> threads;
-    for (int c = 0; c < clients; ++c) {
-      threads.emplace_back([&, c] {
-        int n = 0;
-        while (!stop) {
-          try {
-            const Session s = start_session(port);
-            for (const auto& task : s.state["tasks"]) {
-              std::string id = "trial-r";
-              id.append(std::to_string(round)).append("-c").append(std::to_string(c));
-              id.append("-").append(std::to_string(n++));
-              const Reply r =
-                  request(port, "POST", "/api/answer", valid_answer(task, id).dump(), s.auth());
-              if (r.status == 200) {
-                std::lock_guard lock(mutex);
-                confirmed.insert(id);
-                ++acked;
-              } else if (r.status != 0) {
-                ADD_FAILURE() << "unexpected " << r.status << ": " << r.body;
-                return;
-              } else {
-                break;  // the server is gone
-              }
-            }
-          } catch (const std::exception&) {
-            if (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-          }
-        }
-      });
-    }
-    // Kill at a random moment once some answers are in.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (acked < 20 && std::chrono::steady_clock::now() < deadline)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    std::this_thread::sleep_for(
-        std::chrono::milliseconds(std::uniform_int_distribution<>(0, 400)(rng)));
-    EXPECT_EQ(server->stop(SIGKILL), 128 + SIGKILL);
-    stop = true;
-    for (auto& t : threads) t.join();
-    EXPECT_GT(acked.load(), 0) << "round " << round;
+    answer_until_killed(*server, {.round = round}, rng, confirmed);
 
     // Restart on the same database (recovery from the WAL), then check.
     server = std::make_unique<ServerProcess>(work / "study", db, work);
