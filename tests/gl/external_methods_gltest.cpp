@@ -4,7 +4,6 @@
 // (missing frame, wrong size, extra frame, 16-bit, transparency, unknown placeholder, a video
 // of another fps, a preview of another size) is refused naming the file and the JSON path, and
 // leaves the previous build as it was.
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "failing_ffmpeg.hpp"
 #include "percept/render/image.hpp"
 #include "process.hpp"
 #include "study_protocol.hpp"
@@ -315,19 +315,14 @@ TEST_F(ExternalMethodsGLTest, UnchangedVideosAreNotDecodedAgain) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path mp4 = dir_ / "out/external/ball/mine/ball_mine.mp4";
   const auto written = fs::last_write_time(mp4);
-  const fs::path fake = dir_ / "fake-ffmpeg";
-  fs::create_directories(fake);
-  for (const char* tool : {"ffmpeg", "ffprobe"}) {
-    std::ofstream(fake / tool) << "#!/bin/sh\ntouch '" << (dir_ / "ran").string() << "'\nexit 1\n";
-    fs::permissions(fake / tool, fs::perms::owner_all);
+  {
+    const percept::test::FailingFfmpeg ffmpeg(dir_);
+    r = build();
+    EXPECT_FALSE(ffmpeg.ran()) << "ffmpeg or ffprobe ran on an unchanged video";
   }
-  ::setenv("PERCEPT_FFMPEG", (fake / "ffmpeg").c_str(), 1);
-  r = build();
-  ::unsetenv("PERCEPT_FFMPEG");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["built"], 0);
   EXPECT_EQ(json::parse(r.out)["skipped"], 4);
-  EXPECT_FALSE(fs::exists(dir_ / "ran")) << "ffmpeg or ffprobe ran on an unchanged video";
   EXPECT_EQ(fs::last_write_time(mp4), written);
   // A changed video is decoded and imported again (with the real ffmpeg).
   percept::render::write_png(frame("ball", 3), frame_image(64, 48, 9));

@@ -6,7 +6,6 @@
 // added) and `metric temporal` says that the videos are measured with optical flow only. Bad
 // input is refused naming the JSON path and the file, leaving the earlier build as it was.
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -14,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "failing_ffmpeg.hpp"
 #include "percept/render/image.hpp"
 #include "process.hpp"
 #include "served_study.hpp"
@@ -215,19 +215,14 @@ TEST_F(ExternalItemsStudyTest, BuildsSkipsServesAndTheAnalysisRecoversTheRanking
   }
 
   // Unchanged: every item skipped, and no ffmpeg or ffprobe runs (a stand-in that leaves a mark).
-  const fs::path fake = dir_ / "fake-ffmpeg";
-  fs::create_directories(fake);
-  for (const char* tool : {"ffmpeg", "ffprobe"}) {
-    std::ofstream(fake / tool) << "#!/bin/sh\ntouch '" << (dir_ / "ran").string() << "'\nexit 1\n";
-    fs::permissions(fake / tool, fs::perms::owner_all);
+  {
+    const percept::test::FailingFfmpeg ffmpeg(dir_);
+    r = build();
+    EXPECT_FALSE(ffmpeg.ran()) << "ffmpeg ran on unchanged inputs";
   }
-  ::setenv("PERCEPT_FFMPEG", (fake / "ffmpeg").c_str(), 1);
-  r = build();
-  ::unsetenv("PERCEPT_FFMPEG");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json::parse(r.out)["built"], 0);
   EXPECT_EQ(json::parse(r.out)["skipped"], 11);
-  EXPECT_FALSE(fs::exists(dir_ / "ran")) << "ffmpeg ran on unchanged inputs";
 
   // The temporal measures of arbitrary videos: optical flow only, and they say so.
   const auto temporal =
