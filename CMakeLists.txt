@@ -20,6 +20,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(PerceptDependencies)
 include(PerceptVersion)
 include(PerceptTesting)
+include(GNUInstallDirs)
 
 enable_testing()
 

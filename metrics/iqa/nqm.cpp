@@ -7,9 +7,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
-#include <opencv2/core.hpp>
-
+#include "dft.hpp"
 #include "percept/metrics/iqa.hpp"
 #include "plane.hpp"
 
@@ -36,19 +36,19 @@ double bank(int k, double r) {
 }
 
 struct Bands {
-  std::array<cv::Mat, 6> a;  // a[0] the low-pass l_0, a[1..5] the band-pass images
+  std::array<std::vector<double>, 6> a;  // a[0] the low-pass l_0, a[1..5] the band-pass images
 };
 
 // The six filtered images of both inputs; the filter bank is evaluated once per frequency.
 std::array<Bands, 2> decompose(const LumaImage& ref, const LumaImage& dist) {
   const int w = ref.width, h = ref.height;
-  cv::Mat spectra[2];
+  std::vector<detail::Complex> spectra[2];
   for (int m = 0; m < 2; ++m) {
     const LumaImage& img = m == 0 ? ref : dist;
-    cv::Mat in(h, w, CV_64F);
+    std::vector<double> in(static_cast<std::size_t>(w) * h);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) in.at<double>(y, x) = img.at(x, y);
-    cv::dft(in, spectra[m], cv::DFT_COMPLEX_OUTPUT);
+      for (int x = 0; x < w; ++x) in[static_cast<std::size_t>(y) * w + x] = img.at(x, y);
+    spectra[m] = detail::dft_of_real(in.data(), h, w);
   }
   // Radial grid distance of nqm_modified.m (−W/2 … W/2 − 1), laid out as fftshift places it.
   std::vector<double> radius(static_cast<std::size_t>(w) * h);
@@ -60,19 +60,15 @@ std::array<Bands, 2> decompose(const LumaImage& ref, const LumaImage& dist) {
     }
   }
   std::array<Bands, 2> out;
-  cv::Mat filtered(h, w, CV_64FC2), back;
+  std::vector<detail::Complex> filtered(radius.size());
   for (int k = 0; k < 6; ++k) {
     std::vector<double> gain(radius.size());
     for (std::size_t i = 0; i < radius.size(); ++i) gain[i] = bank(k, radius[i]);
     for (int m = 0; m < 2; ++m) {
-      for (int y = 0; y < h; ++y) {
-        const auto* src = spectra[m].ptr<cv::Vec2d>(y);
-        auto* dst = filtered.ptr<cv::Vec2d>(y);
-        const double* g = gain.data() + static_cast<std::size_t>(y) * w;
-        for (int x = 0; x < w; ++x) dst[x] = src[x] * g[x];
-      }
-      cv::idft(filtered, back, cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
-      cv::extractChannel(back, out[m].a[k], 0);
+      for (std::size_t i = 0; i < filtered.size(); ++i) filtered[i] = spectra[m][i] * gain[i];
+      const auto back = detail::scaled_idft(filtered.data(), h, w);
+      out[m].a[k].resize(back.size());
+      for (std::size_t i = 0; i < back.size(); ++i) out[m].a[k][i] = back[i].real();
     }
   }
   return out;
@@ -90,12 +86,12 @@ double nqm(const LumaImage& ref, const LumaImage& dist) {
   std::vector<double> y1(static_cast<std::size_t>(n), 0.0), y2(y1.size(), 0.0);
   std::vector<double> lo_o(y1.size()), lo_d(y1.size());
   for (int i = 0; i < n; ++i) {
-    lo_o[i] = o.a[0].ptr<double>()[i];
-    lo_d[i] = d.a[0].ptr<double>()[i];
+    lo_o[i] = o.a[0][i];
+    lo_d[i] = d.a[0][i];
   }
   for (int k = 1; k <= 5; ++k) {
-    const double* a = o.a[k].ptr<double>();
-    const double* ai = d.a[k].ptr<double>();
+    const double* a = o.a[k].data();
+    const double* ai = d.a[k].data();
     const double detect = ctf(std::ldexp(1.0, k) / viewing_angle);
     const double ct = ctf(k);  // nqm.m's masking uses ctf of the band index, kept as is
     for (int i = 0; i < n; ++i) {

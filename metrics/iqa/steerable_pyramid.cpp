@@ -5,7 +5,7 @@
 #include <complex>
 #include <numbers>
 
-#include <opencv2/core.hpp>
+#include "dft.hpp"
 
 namespace percept::metrics::detail {
 namespace {
@@ -18,32 +18,26 @@ struct Grid {
 };
 
 Spectrum shifted_dft(const Plane& p) {
-  cv::Mat in(p.height, p.width, CV_64F, const_cast<double*>(p.v.data())), out;
-  cv::dft(in, out, cv::DFT_COMPLEX_OUTPUT);
+  const auto out = dft_of_real(p.v.data(), p.height, p.width);
   Spectrum s(p.v.size());
   const int sh = p.height / 2, sw = p.width / 2;
   for (int r = 0; r < p.height; ++r)
-    for (int c = 0; c < p.width; ++c) {
-      const auto v = out.at<cv::Vec2d>(r, c);
-      s[static_cast<std::size_t>((r + sh) % p.height) * p.width + (c + sw) % p.width] = {v[0],
-                                                                                         v[1]};
-    }
+    for (int c = 0; c < p.width; ++c)
+      s[static_cast<std::size_t>((r + sh) % p.height) * p.width + (c + sw) % p.width] =
+          out[static_cast<std::size_t>(r) * p.width + c];
   return s;
 }
 
 Plane real_idft(const Spectrum& s, int w, int h) {
-  cv::Mat in(h, w, CV_64FC2), out;
+  Spectrum in(static_cast<std::size_t>(w) * h);
   const int sh = h / 2, sw = w / 2;
   for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) {
-      const auto v = s[static_cast<std::size_t>((r + sh) % h) * w + (c + sw) % w];
-      in.at<cv::Vec2d>(r, c) = {v.real(), v.imag()};
-    }
-  cv::idft(in, out, cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
-  Plane p{w, h, PlaneValues(static_cast<std::size_t>(w) * h)};
-  for (int r = 0; r < h; ++r)
     for (int c = 0; c < w; ++c)
-      p.v[static_cast<std::size_t>(r) * w + c] = out.at<cv::Vec2d>(r, c)[0];
+      in[static_cast<std::size_t>(r) * w + c] =
+          s[static_cast<std::size_t>((r + sh) % h) * w + (c + sw) % w];
+  const auto out = scaled_idft(in.data(), h, w);
+  Plane p{w, h, PlaneValues(static_cast<std::size_t>(w) * h)};
+  for (std::size_t i = 0; i < out.size(); ++i) p.v[i] = out[i].real();
   return p;
 }
 

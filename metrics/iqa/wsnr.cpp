@@ -6,9 +6,9 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <vector>
 
-#include <opencv2/core.hpp>
-
+#include "dft.hpp"
 #include "percept/metrics/iqa.hpp"
 #include "plane.hpp"
 
@@ -27,19 +27,17 @@ double csf(int c, int r, int width, int height) {
   return 2.6 * (0.0192 + 0.114 * radial) * std::exp(-std::pow(0.114 * radial, 1.1));
 }
 
-// Σ |CSF · FFT(plane)|² with the CSF laid out as fftshift places it.
-double weighted_power(const cv::Mat& plane, bool weighted) {
-  cv::Mat spectrum;
-  cv::dft(plane, spectrum, cv::DFT_COMPLEX_OUTPUT);
-  const int w = plane.cols, h = plane.rows;
+// Σ |CSF · FFT(plane)|² with the CSF laid out as fftshift places it (plane: h×w, row-major).
+double weighted_power(const std::vector<double>& plane, int w, int h, bool weighted) {
+  const auto spectrum = detail::dft_of_real(plane.data(), h, w);
   double sum = 0;
   for (int r = 0; r < h; ++r) {
-    const auto* row = spectrum.ptr<cv::Vec2d>(r);
+    const detail::Complex* row = spectrum.data() + static_cast<std::size_t>(r) * w;
     const int sr = (r + h / 2) % h;
     for (int c = 0; c < w; ++c) {
       const int sc = (c + w / 2) % w;
       const double k = weighted ? csf(sc, sr, w, h) : 1.0;
-      sum += k * k * (row[c][0] * row[c][0] + row[c][1] * row[c][1]);
+      sum += k * k * (row[c].real() * row[c].real() + row[c].imag() * row[c].imag());
     }
   }
   return sum;
@@ -49,17 +47,19 @@ double weighted_power(const cv::Mat& plane, bool weighted) {
 
 double wsnr(const LumaImage& ref, const LumaImage& dist) {
   detail::check_pair(ref, dist, 8, "WSNR");
-  cv::Mat r(ref.height, ref.width, CV_64F), e(ref.height, ref.width, CV_64F);
+  const int w = ref.width, h = ref.height;
+  std::vector<double> r(static_cast<std::size_t>(w) * h), e(r.size());
   bool identical = true;
-  for (int y = 0; y < ref.height; ++y)
-    for (int x = 0; x < ref.width; ++x) {
-      r.at<double>(y, x) = ref.at(x, y);
-      e.at<double>(y, x) = ref.at(x, y) - dist.at(x, y);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      r[i] = ref.at(x, y);
+      e[i] = ref.at(x, y) - dist.at(x, y);
       identical = identical && ref.at(x, y) == dist.at(x, y);
     }
   if (identical) return std::numeric_limits<double>::infinity();
   // As metrix_wsnr: the signal power is not weighted, only the error.
-  return 10 * std::log10(weighted_power(r, false) / weighted_power(e, true));
+  return 10 * std::log10(weighted_power(r, w, h, false) / weighted_power(e, w, h, true));
 }
 
 }  // namespace percept::metrics

@@ -1,5 +1,7 @@
-# Objective temporal measures (issue #10): part of libpercept_metrics, kept in its own folder.
-target_sources(percept_metrics PRIVATE
+# libpercept_metrics_temporal: the objective temporal measures (issue #10), apart from
+# libpercept_metrics because they need OpenCV's optical flow and OpenImageIO: only
+# percept-metrics-temporal (`percept metric temporal`) links them.
+add_library(percept_metrics_temporal
   flow.cpp
   load.cpp
   flatness.cpp
@@ -8,7 +10,10 @@ target_sources(percept_metrics PRIVATE
   residual_variants.cpp
   output.cpp
   report_svg.cpp
-  temporal_command.cpp)
-target_include_directories(percept_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(percept_metrics PUBLIC opencv_core PRIVATE opencv_imgproc opencv_video
-  opencv_optflow nlohmann_json::nlohmann_json)
+  temporal_command.cpp
+  temporal_register.cpp)
+target_include_directories(percept_metrics_temporal PUBLIC include)
+target_link_libraries(percept_metrics_temporal
+  PUBLIC percept_metrics opencv_core
+  PRIVATE opencv_imgproc opencv_video opencv_optflow OpenImageIO::OpenImageIO
+          nlohmann_json::nlohmann_json percept_warnings)

@@ -7,6 +7,7 @@
 #include "percept/core/cli.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/core/progress.hpp"
+#include "percept/metrics/commands.hpp"
 #include "percept/metrics/temporal.hpp"
 
 namespace fs = std::filesystem;
@@ -20,10 +21,7 @@ void add_command(CLI::App& metric) {
     Options options;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* sub = cli::add_verb(
-      metric, "temporal",
-      "Motion coherence, temporal continuity (residual, pops) and flatness of frame sequences "
-      "(docs/temporal-metrics.md)");
+  CLI::App* sub = cli::add_verb(metric, "temporal", temporal_description);
   sub->add_option("MANIFEST_OR_FRAMES", args->input,
                   "manifest.json (its still and video items), a frames folder, one image or a "
                   "video file")

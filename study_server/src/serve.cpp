@@ -17,15 +17,19 @@
 namespace percept::server {
 namespace fs = std::filesystem;
 
-// PERCEPT_WEB_DIR, else the installed pages next to the binary (<prefix>/share/percept/web),
-// else the source tree the binary was built from.
+// PERCEPT_WEB_DIR, else the installed pages next to the binary (<prefix>/share/percept/web;
+// this code runs in <prefix>/libexec/percept/percept-server), else the source tree the binary
+// was built from.
 fs::path default_web_dir() {
   if (const char* env = std::getenv("PERCEPT_WEB_DIR")) return env;
   std::error_code no_exe;
   const fs::path exe = fs::read_symlink("/proc/self/exe", no_exe);
   if (!no_exe) {
-    const fs::path installed = exe.parent_path().parent_path() / "share/percept/web";
-    if (fs::exists(installed / "index.html")) return installed;
+    const fs::path bin = exe.parent_path();
+    for (const fs::path& prefix : {bin.parent_path(), bin.parent_path().parent_path()}) {
+      const fs::path installed = prefix / "share/percept/web";
+      if (fs::exists(installed / "index.html")) return installed;
+    }
   }
   return PERCEPT_DEFAULT_WEB_DIR;
 }

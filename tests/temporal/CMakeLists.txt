@@ -1,7 +1,7 @@
 # Tests of the objective temporal measures (metrics/temporal, docs/temporal-metrics.md).
 percept_add_test(metrics_temporal_test LABELS unit
   SOURCES pops_test.cpp structure_tensor_test.cpp residual_variants_test.cpp
-  LIBS percept_metrics opencv_core opencv_imgproc)
+  LIBS percept_metrics_temporal opencv_core opencv_imgproc)
 percept_add_test(metrics_temporal_gl_test LABELS gl
   SOURCES temporal_gltest.cpp
   LIBS nlohmann_json::nlohmann_json)

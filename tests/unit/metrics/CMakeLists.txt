@@ -17,3 +17,7 @@ percept_add_test(metrics_vif_metrix_test LABELS unit
   LIBS percept_metrics nlohmann_json::nlohmann_json)
 # The test reads the internal spatial pyramid and sp5 taps directly.
 target_include_directories(metrics_vif_metrix_test PRIVATE ${CMAKE_SOURCE_DIR}/metrics/iqa)
+# read_luma's libpng and OpenEXR readers against the OpenImageIO reading they replaced.
+percept_add_test(metrics_image_readers_test LABELS unit
+  SOURCES image_readers_test.cpp
+  LIBS percept_metrics OpenImageIO::OpenImageIO PNG::PNG)

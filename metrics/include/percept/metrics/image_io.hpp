@@ -1,5 +1,6 @@
 #pragma once
-// Decoding image files into luma (OpenImageIO): PNG 8/16-bit, gray or colour, float EXR.
+// Decoding image files into luma: PNG (libpng), EXR (OpenEXR), any other format through
+// OpenImageIO, loaded only for such a file (docs/metrics.md, "Input images").
 // Colour becomes Y = 0.299 R + 0.587 G + 0.114 B, computed as (299 R + 587 G + 114 B) / 1000
 // so that a gray RGB image gives exactly its gray values. Alpha is ignored (read unassociated).
 #include <filesystem>

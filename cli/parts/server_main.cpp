@@ -1,0 +1,7 @@
+// percept-server: the server part's verbs (cli/verb_table.cpp), started by `percept`.
+#include "percept/core/main.hpp"
+#include "percept/server/commands.hpp"
+
+int main(int argc, char** argv) {
+  return percept::cli::run_main(argc, argv, percept::server::register_commands);
+}

@@ -1,0 +1,112 @@
+// Each verb loads only what it uses (docs/architecture.md, "How verbs are loaded"): the shared
+// libraries the dynamic linker maps while `percept` runs (LD_DEBUG=files, across its execs and
+// dlopens) hold no OpenImageIO, OpenCV, OpenGL or PostgreSQL for --version, `stats kendall-w`
+// and `metric psnr`, and --version maps the C++ runtime alone. Structure, not time: the
+// timings are bench/startup's.
+#include <png.h>
+#include <stdlib.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("percept-startup-" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+void write_gray_png(const fs::path& file, int w, int h, int seed) {
+  std::FILE* fp = std::fopen(file.c_str(), "wb");
+  ASSERT_NE(fp, nullptr);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  png_init_io(png, fp);
+  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  std::vector<png_byte> row(static_cast<std::size_t>(w));
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) row[x] = static_cast<png_byte>((x * 7 + y * 13 + seed) % 256);
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(fp);
+}
+
+// The base names of every object the dynamic linker mapped while `args` ran.
+std::set<std::string> mapped_libraries(const std::vector<std::string>& args) {
+  setenv("LD_DEBUG", "files", 1);
+  const auto r = percept::test::run_percept(args);
+  unsetenv("LD_DEBUG");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::set<std::string> names;
+  static const std::regex mapped(
+      R"(file=(\S+) \[\d+\];\s+(generating link map|needed by|dynamically loaded by))");
+  for (std::sregex_iterator it(r.err.begin(), r.err.end(), mapped), end; it != end; ++it)
+    names.insert(fs::path((*it)[1].str()).filename().string());
+  // The check means something only if LD_DEBUG reported: the C library is always mapped.
+  EXPECT_TRUE(names.count("libc.so.6")) << "LD_DEBUG=files printed no libraries:\n" << r.err;
+  return names;
+}
+
+void expect_none_heavy(const std::set<std::string>& names, const std::string& command) {
+  for (const auto& name : names)
+    for (const char* heavy : {"libOpenImageIO", "libopencv_", "libOSMesa", "libGL", "libEGL",
+                              "libglfw", "libpq", "libavcodec"})
+      EXPECT_EQ(name.rfind(heavy, 0), std::string::npos) << command << " maps " << name;
+}
+
+}  // namespace
+
+TEST(StartupLibraries, VersionMapsOnlyTheCxxRuntime) {
+  const auto names = mapped_libraries({"--version"});
+  const std::set<std::string> runtime = {"libstdc++.so.6", "libm.so.6", "libgcc_s.so.1",
+                                         "libc.so.6", "ld-linux-x86-64.so.2"};
+  for (const auto& name : names) EXPECT_TRUE(runtime.count(name)) << "--version maps " << name;
+}
+
+TEST(StartupLibraries, KendallWMapsNoImageGlOrDatabaseLibrary) {
+  const fs::path csv = temp_dir() / "ranks.csv";
+  std::ofstream(csv) << "A,B,C,D\n1,2,3,4\n2,1,3,4\n1,3,2,4\n1,2,4,3\n";
+  expect_none_heavy(mapped_libraries({"stats", "kendall-w", csv.string()}), "stats kendall-w");
+}
+
+TEST(StartupLibraries, PsnrReadsPngWithoutOpenImageIoOrOpenCv) {
+  const fs::path a = temp_dir() / "a.png", b = temp_dir() / "b.png";
+  write_gray_png(a, 32, 24, 0);
+  write_gray_png(b, 32, 24, 5);
+  const auto names = mapped_libraries({"metric", "psnr", a.string(), b.string()});
+  expect_none_heavy(names, "metric psnr");
+  EXPECT_TRUE(names.count("libpng16.so.16")) << "metric psnr read its PNGs without libpng?";
+}
+
+// The modules load when a verb needs them: WSNR's DFT maps OpenCV's core, not its optical flow.
+TEST(StartupLibraries, WsnrLoadsOpenCvCoreOnlyWhenUsed) {
+  const fs::path a = temp_dir() / "a.png", b = temp_dir() / "b.png";
+  write_gray_png(a, 32, 24, 0);
+  write_gray_png(b, 32, 24, 5);
+  const auto names = mapped_libraries({"metric", "wsnr", a.string(), b.string()});
+  bool core = false;
+  for (const auto& name : names) {
+    core |= name.rfind("libopencv_core", 0) == 0;
+    EXPECT_EQ(name.rfind("libopencv_optflow", 0), std::string::npos) << name;
+    EXPECT_EQ(name.rfind("libOpenImageIO", 0), std::string::npos) << name;
+  }
+  EXPECT_TRUE(core) << "metric wsnr computed its DFT without OpenCV?";
+}
