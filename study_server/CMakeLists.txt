@@ -1,5 +1,8 @@
 # libpercept_server: Study server (HTTP, storage behind store.hpp: SQLite built in, PostgreSQL).
+# The task kinds are the files of src/study/kinds (one per kind, listed in its registry.cpp).
+file(GLOB PERCEPT_TASK_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/study/kinds/*.cpp)
 add_library(percept_server
+  ${PERCEPT_TASK_KINDS}
   src/study/study.cpp
   src/study/validation.cpp
   src/study/client_reports.cpp
@@ -37,7 +40,7 @@ target_link_libraries(percept_server
 option(PERCEPT_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND PERCEPT_BUILD_FUZZERS)
   add_executable(percept_fuzz_answer fuzz/fuzz_answer.cpp src/study/validation.cpp
-                 src/study/client_reports.cpp)
+                 src/study/client_reports.cpp ${PERCEPT_TASK_KINDS})
   target_include_directories(percept_fuzz_answer PRIVATE include)
   target_link_libraries(percept_fuzz_answer PRIVATE percept_core nlohmann_json::nlohmann_json
                         percept_warnings)

@@ -1,20 +1,21 @@
 // libFuzzer target for the request validation: any bytes as the body of POST /api/answer,
-// parsed (with the page's reports) and then checked against each task type, and as the body of
+// parsed (with the page's reports) and then checked against each task kind, and as the body of
 // POST /api/session. Only RequestError may come out; anything else (a crash, another exception,
 // a sanitizer report) is a bug.
 //   cmake -DCMAKE_CXX_COMPILER=clang++ -DPERCEPT_BUILD_FUZZERS=ON ...; ./percept_fuzz_answer
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include "percept/server/validation.hpp"
 
 namespace {
 
-percept::server::Task make_task(percept::server::TaskType type) {
+percept::server::Task make_task(const percept::server::TaskKind* kind) {
   percept::server::Task t;
   t.id = "S1";
-  t.type = type;
+  t.kind = kind;
   t.max_per_column = 3;
   t.items = {"a", "b", "c", "d", "e", "f"};
   t.criteria = {"contrast", "sharpness", "scale"};
@@ -27,9 +28,11 @@ percept::server::Task make_task(percept::server::TaskType type) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace percept::server;
-  static const Task tasks[] = {make_task(TaskType::column_ranking),
-                               make_task(TaskType::row_ranking), make_task(TaskType::criteria_form),
-                               make_task(TaskType::questionnaire)};
+  static const std::vector<Task> tasks = [] {
+    std::vector<Task> out;
+    for (const TaskKind* kind : task_kinds()) out.push_back(make_task(kind));
+    return out;
+  }();
   try {
     const AnswerRequest r =
         parse_answer_request(std::string_view(reinterpret_cast<const char*>(data), size));

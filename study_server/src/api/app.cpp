@@ -252,59 +252,30 @@ http::Response App::get_state(const http::Request& req) {
 }
 
 nlohmann::json App::task_json(const Task& task, const Participant& p, int position) {
-  const std::string& lang = p.language;
   nlohmann::json t = {{"position", position},
                       {"id", task.id},
-                      {"type", to_string(task.type)},
-                      {"prompt", text_in(task.prompt, lang)},
-                      {"answered", position <= p.answered}};
+                      {"type", task.type()},
+                      {"prompt", text_in(task.prompt, p.language)},
+                      {"answered", position <= p.answered},
+                      {"practice", task.practice}};
   const auto& orders = p.assignment["item_orders"];
-  const std::vector<std::string> items =
-      orders.contains(task.id) ? orders[task.id].get<std::vector<std::string>>() : task.items;
-  t["practice"] = task.practice;
-  if (task.is_ranking() || task.type == TaskType::criteria_form) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& id : items) list.push_back(catalogue_.item_json(id));
-    t["items"] = list;
-  }
-  if (task.is_ranking()) {
-    t["criterion"] = task.criterion;
-    t["max_per_column"] = task.type == TaskType::row_ranking ? 1 : task.max_per_column;
-    t["ends"] = {{"first", text_in(task.end_first, lang)}, {"last", text_in(task.end_last, lang)}};
-    nlohmann::json examples = nlohmann::json::array();
-    for (const auto& ex : task.examples) {
-      const ServedItem& still = catalogue_.item(ex.item);
-      nlohmann::json e = {{"image", still.files.at("image").url},
-                          {"caption", text_in(ex.caption, lang)}};
-      if (still.size) {
-        e["width"] = (*still.size)[0];
-        e["height"] = (*still.size)[1];
-      }
-      examples.push_back(e);
-    }
-    t["examples"] = examples;
-  }
-  if (task.type == TaskType::criteria_form) t["criteria"] = task.criteria;
-  if (task.type == TaskType::questionnaire) {
-    nlohmann::json qs = nlohmann::json::array();
-    for (const auto& q : task.questions) {
-      nlohmann::json options = nlohmann::json::array();
-      for (const auto& o : q.options)
-        options.push_back({{"value", o.value}, {"label", text_in(o.label, lang)}});
-      qs.push_back({{"id", q.id},
-                    {"kind", q.kind},
-                    {"label", text_in(q.label, lang)},
-                    {"options", options},
-                    {"required", q.required}});
-    }
-    t["questions"] = qs;
-  }
+  const PageContext ctx{p.language,
+                        [this](const std::string& id) { return catalogue_.item_json(id); }};
+  task.kind->page(task, orders.contains(task.id) ? orders[task.id] : nlohmann::json(), ctx, t);
   return t;
 }
 
 nlohmann::json App::display_json() const {
   const Display& d = study_.display;
   return {{"scale", d.scale}, {"min_viewport", d.min_viewport}, {"phones", d.phones}};
+}
+
+nlohmann::json App::blind(const nlohmann::json& ids) const {
+  if (ids.is_string()) return catalogue_.item(ids.get<std::string>()).id;
+  if (!ids.is_array()) return ids;
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& v : ids) out.push_back(blind(v));
+  return out;
 }
 
 std::string App::real_id(const std::string& opaque, const std::string& where) const {
@@ -315,38 +286,11 @@ std::string App::real_id(const std::string& opaque, const std::string& where) co
   return *real;
 }
 
-nlohmann::json App::real_ids(const Task& task, const nlohmann::json& canonical) const {
-  if (task.is_ranking()) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& group : canonical) {
-      nlohmann::json g = nlohmann::json::array();
-      for (const auto& id : group) g.push_back(real_id(id.get<std::string>(), "item"));
-      out.push_back(std::move(g));
-    }
-    return out;
-  }
-  if (task.type == TaskType::criteria_form) {
-    nlohmann::json out = nlohmann::json::object();
-    for (auto it = canonical.begin(); it != canonical.end(); ++it)
-      out[real_id(it.key(), "item")] = it.value();
-    return out;
-  }
-  return canonical;
-}
-
-// Stored with the trial, so that the export needs no study definition: practice, the ends in
-// the study's first language, and a catch trial's result.
+// Stored with the trial, so that the export needs no study definition: practice, and what the
+// kind adds (a ranking: the ends in the study's first language, a catch trial's result).
 nlohmann::json App::task_info(const Task& task, const nlohmann::json& answer) const {
   nlohmann::json info = {{"practice", task.practice}};
-  if (!task.is_ranking()) return info;
-  const std::string& lang = study_.languages.front();
-  info["ends"] = {{"first", text_in(task.end_first, lang)}, {"last", text_in(task.end_last, lang)}};
-  if (task.catch_trial) {
-    const int discordant = discordant_pairs(task.catch_trial->expected, answer);
-    info["catch"] = {{"passed", discordant <= task.catch_trial->tolerance},
-                     {"discordant_pairs", discordant},
-                     {"tolerance", task.catch_trial->tolerance}};
-  }
+  task.kind->stored_info(task, answer, study_.languages.front(), info);
   return info;
 }
 
@@ -391,20 +335,21 @@ void App::post_answer(const std::shared_ptr<const http::Request>& request,
                            "', not '" + answer.task.substr(0, 64) + "'");
   const Task& task = study_.task(task_id);
   const auto& orders = p.assignment["item_orders"];
-  const std::vector<std::string> shown =
-      orders.contains(task_id) ? orders[task_id].get<std::vector<std::string>>() : task.items;
   StoredTrial trial;
   trial.trial_id = answer.trial_id;
   trial.position = answer.position;
   trial.task = task_id;
-  trial.type = to_string(task.type);
+  trial.type = task.type();
   trial.criterion = task.criterion;
   // Validated against the ids the page was given, so that every message names only those.
   Task blinded = task;
   for (auto& id : blinded.items) id = catalogue_.item(id).id;
-  std::vector<std::string> shown_blinded;
-  for (const auto& id : shown) shown_blinded.push_back(catalogue_.item(id).id);
-  trial.answer = real_ids(task, validate_payload(blinded, answer.payload, shown_blinded));
+  const nlohmann::json shown =
+      blind(orders.contains(task_id) ? orders[task_id] : nlohmann::json(task.items));
+  trial.answer = task.kind->unblind(validate_payload(blinded, answer.payload, shown),
+                                    [this](const std::string& opaque, const std::string& where) {
+                                      return real_id(opaque, where);
+                                    });
   trial.client_duration_ms = answer.client_duration_ms;
   trial.client = answer.client;
   if (trial.client.contains("events"))

@@ -45,7 +45,8 @@ class App {
   nlohmann::json display_json() const;
   // The page's ids back to the manifest's (422 naming the opaque id when it is unknown).
   std::string real_id(const std::string& opaque, const std::string& where) const;
-  nlohmann::json real_ids(const Task& task, const nlohmann::json& canonical) const;
+  // A presentation (item ids, in lists at any depth) with the page's opaque ids.
+  nlohmann::json blind(const nlohmann::json& ids) const;
   nlohmann::json task_info(const Task& task, const nlohmann::json& answer) const;
 
   const Study& study_;

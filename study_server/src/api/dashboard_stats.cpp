@@ -111,7 +111,7 @@ nlohmann::json dashboard_summary(const Study& study, Store& db) {
 
   nlohmann::json tasks = nlohmann::json::array();
   for (const auto& task : study.tasks) {
-    nlohmann::json t = {{"task", task.id}, {"type", to_string(task.type)}};
+    nlohmann::json t = {{"task", task.id}, {"type", task.type()}};
     const auto& d = durations[task.id];
     t["answers"] = d.size();
     if (!d.empty()) {

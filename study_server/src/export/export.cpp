@@ -3,13 +3,18 @@
 #include <cstdio>
 #include <ctime>
 
+#include "../study/kinds/kind_support.hpp"
 #include "percept/server/store.hpp"
+#include "percept/server/task_kind.hpp"
 
 namespace percept::server {
 namespace {
 
-bool is_ranking_type(const std::string& type) {
-  return type == "column_ranking" || type == "row_ranking";
+// The kind that exports a stored trial; a type no kind has (none yet) exports as a
+// questionnaire does: a form of named answers.
+const TaskKind& kind_of(const StoredTrial& t) {
+  const TaskKind* kind = find_task_kind(t.type);
+  return kind ? *kind : task_kind("questionnaire");
 }
 
 // An ISO 8601 time, or null for 0 (unknown).
@@ -30,10 +35,10 @@ bool excluded(const std::vector<StoredTrial>& stored) {
 }
 
 nlohmann::json participant_json(const Participant& p, const std::vector<StoredTrial>& stored) {
-  nlohmann::json trials = nlohmann::json::array();
-  nlohmann::json forms = nlohmann::json::array();
-  nlohmann::json criteria = nlohmann::json::object();
-  nlohmann::json questionnaire = nlohmann::json::object();
+  ExportLists lists = {{"trials", nlohmann::json::array()},
+                       {"forms", nlohmann::json::array()},
+                       {"criteria", nlohmann::json::object()},
+                       {"questionnaire", nlohmann::json::object()}};
   for (const auto& t : stored) {
     nlohmann::json common = {{"task", t.task},
                              {"type", t.type},
@@ -45,17 +50,7 @@ nlohmann::json participant_json(const Participant& p, const std::vector<StoredTr
                              {"practice", t.task_info.value("practice", false)}};
     for (const char* key : {"display", "playback", "events", "first_move_ms"})
       if (t.client.contains(key)) common[key] = t.client[key];
-    if (is_ranking_type(t.type)) {
-      common["criterion"] = t.criterion;
-      common["ranking"] = t.answer;
-      if (t.task_info.contains("ends")) common["ends"] = t.task_info["ends"];
-      if (t.task_info.contains("catch")) common["catch"] = t.task_info["catch"];
-      trials.push_back(std::move(common));
-    } else {
-      forms.push_back(std::move(common));
-      auto& target = t.type == "criteria_form" ? criteria : questionnaire;
-      for (auto it = t.answer.begin(); it != t.answer.end(); ++it) target[it.key()] = it.value();
-    }
+    kind_of(t).export_json(t, std::move(common), lists);
   }
   return {{"format", "percept-responses/1"},
           {"study_id", p.study_id},
@@ -71,10 +66,10 @@ nlohmann::json participant_json(const Participant& p, const std::vector<StoredTr
           {"environment", p.environment},
           {"exclude", excluded(stored)},
           {"assignment", p.assignment},
-          {"trials", trials},
-          {"forms", forms},
-          {"criteria", criteria},
-          {"questionnaire", questionnaire}};
+          {"trials", lists["trials"]},
+          {"forms", lists["forms"]},
+          {"criteria", lists["criteria"]},
+          {"questionnaire", lists["questionnaire"]}};
 }
 
 std::string number(double v) {
@@ -135,11 +130,7 @@ std::string report_cells(const StoredTrial& t) {
   return comma_cells(cells);
 }
 
-std::string json_cell(const nlohmann::json& v) {
-  if (v.is_null()) return "";
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
+using kinds::json_cell;
 
 // The columns appended for issue #19, after first_move_ms: what the JSON export has and the
 // columns before do not. `row_type` says what a row is: a ranked item, a criteria check box or
@@ -233,43 +224,12 @@ std::size_t export_responses(Store& db, ExportFormat format, std::ostream& out) 
                  << (t.server_duration_ms ? number(*t.server_duration_ms) : "") << ','
                  << csv_cell(t.received_at) << report_cells(t);
     };
-    for (const auto& t : stored) {
-      if (!is_ranking_type(t.type)) {
-        // Forms: one row per answer field (criteria: item and check box or text; questionnaire:
-        // question), empty ranking columns.
-        const bool criteria = t.type == "criteria_form";
-        for (auto it = t.answer.begin(); it != t.answer.end(); ++it) {
-          if (criteria && it.value().is_object()) {
-            for (auto f = it.value().begin(); f != it.value().end(); ++f) {
-              begin_row(t) << csv_cell(it.key()) << ",,";
-              end_row(t) << appended_cells(p, exclude, t, "criteria", f.key(), json_cell(f.value()))
-                         << '\n';
-            }
-          } else {
-            begin_row(t) << ",,";
-            end_row(t) << appended_cells(p, exclude, t, criteria ? "criteria" : "questionnaire",
-                                         it.key(), json_cell(it.value()))
-                       << '\n';
-          }
-        }
-        continue;
-      }
-      int rank_position = 0;
-      for (const auto& group : t.answer) {
-        ++rank_position;
-        for (const auto& item : group) {
-          std::string tied;
-          for (const auto& other : group)
-            if (other != item) {
-              if (!tied.empty()) tied += ';';
-              tied += other.get<std::string>();
-            }
-          begin_row(t) << csv_cell(item.get<std::string>()) << ',' << rank_position << ','
-                       << csv_cell(tied);
-          end_row(t) << appended_cells(p, exclude, t, "ranking", "", "") << '\n';
-        }
-      }
-    }
+    for (const auto& t : stored)
+      kind_of(t).csv_rows(t, [&](const CsvRow& row) {
+        begin_row(t) << csv_cell(row.item) << ',' << csv_cell(row.rank_position) << ','
+                     << csv_cell(row.tied_with);
+        end_row(t) << appended_cells(p, exclude, t, row.row_type, row.field, row.value) << '\n';
+      });
   });
   out.flush();
   return count;

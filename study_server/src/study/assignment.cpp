@@ -20,19 +20,14 @@ AssignmentPolicy balanced_assignment(const Study& study, std::int64_t max_partic
     std::random_device entropy;
     std::mt19937_64 rng((static_cast<std::uint64_t>(entropy()) << 32) ^ entropy());
     nlohmann::json item_orders = nlohmann::json::object();
-    for (const auto& id : chosen->tasks) {
-      const Task& task = study.task(id);
-      if (!task.is_ranking()) continue;
-      std::vector<std::string> order = task.items;
-      if (task.shuffle) std::shuffle(order.begin(), order.end(), rng);
-      item_orders[id] = order;
-    }
-    for (const auto& id : chosen->tasks) {
-      const Task& task = study.task(id);
-      if (task.type == TaskType::criteria_form)
-        item_orders[id] = item_orders.contains(task.criteria_for) ? item_orders[task.criteria_for]
-                                                                  : nlohmann::json(task.items);
-    }
+    // The ranking kinds first, so that another kind may follow a ranking's order.
+    for (const bool rankings : {true, false})
+      for (const auto& id : chosen->tasks) {
+        const Task& task = study.task(id);
+        if (task.is_ranking() != rankings) continue;
+        nlohmann::json order = task.kind->assign(task, item_orders, rng);
+        if (!order.is_null()) item_orders[id] = std::move(order);
+      }
     return Assignment{
         chosen->id,
         {{"condition", chosen->id}, {"task_order", chosen->tasks}, {"item_orders", item_orders}}};

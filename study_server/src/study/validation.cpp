@@ -1,5 +1,7 @@
 #include "percept/server/validation.hpp"
 
+#include "kinds/kind_support.hpp"
+
 #include <cmath>
 #include <initializer_list>
 #include <map>
@@ -9,120 +11,15 @@
 namespace percept::server {
 namespace {
 
-// Joins pieces by appending (GCC 12 warns falsely, -Wrestrict, on chains of string operator+).
-std::string cat(std::initializer_list<std::string_view> parts) {
-  std::string out;
-  for (auto p : parts) out.append(p);
-  return out;
-}
-
-// 400: the body has the wrong shape (a wrong type); 422: well formed, but not an answer to
-// this task.
-[[noreturn]] void bad(const std::string& message) {
-  throw RequestError(400, "bad_request", message);
-}
-[[noreturn]] void invalid(const std::string& message) {
-  throw RequestError(422, "invalid_answer", message);
-}
+using kinds::bad;
+using kinds::cat;
+using kinds::invalid;
 
 bool valid_trial_id(const std::string& id) {
   if (id.size() < 8 || id.size() > 64) return false;
   for (char c : id)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_')) return false;
   return true;
-}
-
-nlohmann::json validate_ranking(const Task& task, const nlohmann::json& ranking,
-                                const std::vector<std::string>& items) {
-  if (!ranking.is_array()) bad("'ranking' must be an array of groups of item ids");
-  const std::set<std::string> expected(items.begin(), items.end());
-  std::set<std::string> seen;
-  const std::size_t max_group =
-      task.type == TaskType::row_ranking ? 1 : static_cast<std::size_t>(task.max_per_column);
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& group : ranking) {
-    if (!group.is_array()) bad("each group of 'ranking' must be an array of item ids");
-    if (group.empty()) invalid("each group of 'ranking' must hold at least one item");
-    if (group.size() > max_group)
-      invalid(task.type == TaskType::row_ranking
-                  ? "this task needs a strict order: one item per position"
-                  : "at most " + std::to_string(max_group) + " items may share a column");
-    nlohmann::json g = nlohmann::json::array();
-    for (const auto& id : group) {
-      if (!id.is_string()) bad("item ids must be strings");
-      const std::string s = id.get<std::string>();
-      if (!expected.count(s)) invalid(cat({"'", s.substr(0, 64), "' is not an item of this task"}));
-      if (!seen.insert(s).second)
-        invalid(cat({"item '", s.substr(0, 64), "' appears more than once"}));
-      g.push_back(s);
-    }
-    out.push_back(std::move(g));
-  }
-  if (seen.size() != expected.size())
-    invalid("the ranking must place every item of the task (" + std::to_string(seen.size()) +
-            " of " + std::to_string(expected.size()) + " placed)");
-  return out;
-}
-
-std::string checked_text(const nlohmann::json& v, const std::string& what) {
-  if (!v.is_string()) bad(what + " must be a string");
-  std::string s = v.get<std::string>();
-  if (s.size() > max_free_text)
-    invalid(what + " is longer than " + std::to_string(max_free_text) + " bytes");
-  return s;
-}
-
-nlohmann::json validate_criteria(const Task& task, const nlohmann::json& criteria) {
-  if (!criteria.is_object()) bad("'criteria' must be an object keyed by item id");
-  nlohmann::json out = nlohmann::json::object();
-  for (const auto& item : task.items) {
-    if (!criteria.contains(item)) invalid("criteria are missing for item '" + item + "'");
-    const auto& entry = criteria.at(item);
-    if (!entry.is_object()) bad("the criteria of '" + item + "' must be an object");
-    nlohmann::json e = nlohmann::json::object();
-    for (const auto& c : task.criteria) {
-      const auto it = entry.find(c);
-      if (it == entry.end()) {
-        e[c] = false;
-      } else if (!it->is_boolean()) {
-        bad("criterion '" + c + "' of '" + item + "' must be true or false");
-      } else {
-        e[c] = it->get<bool>();
-      }
-    }
-    e["text"] = entry.contains("text") ? checked_text(entry.at("text"), "the free text") : "";
-    for (auto it = entry.begin(); it != entry.end(); ++it)
-      if (it.key() != "text" && !e.contains(it.key()))
-        invalid(cat({"'", it.key().substr(0, 64), "' is not a criterion of this task"}));
-    out[item] = std::move(e);
-  }
-  if (criteria.size() != task.items.size())
-    invalid("'criteria' names items that are not in this task");
-  return out;
-}
-
-nlohmann::json validate_questionnaire(const Task& task, const nlohmann::json& answers) {
-  if (!answers.is_object()) bad("'answers' must be an object keyed by question id");
-  nlohmann::json out = nlohmann::json::object();
-  std::size_t known = 0;
-  for (const auto& q : task.questions) {
-    const auto it = answers.find(q.id);
-    if (it == answers.end() || (it->is_string() && it->get<std::string>().empty())) {
-      if (q.required) invalid("question '" + q.id + "' needs an answer");
-      if (it != answers.end()) ++known;
-      continue;
-    }
-    ++known;
-    const std::string value = checked_text(*it, "the answer to '" + q.id + "'");
-    if (q.kind == "choice") {
-      bool ok = false;
-      for (const auto& o : q.options) ok = ok || o.value == value;
-      if (!ok) invalid(cat({"'", value.substr(0, 64), "' is not an option of '", q.id, "'"}));
-    }
-    out[q.id] = value;
-  }
-  if (known != answers.size()) invalid("'answers' holds unknown question ids");
-  return out;
 }
 
 }  // namespace
@@ -155,9 +52,14 @@ AnswerRequest parse_answer_request(std::string_view body) {
     bad("'client_duration_ms' must be a non-negative number");
   r.client_duration_ms = duration.get<double>();
   r.payload = nlohmann::json::object();
-  for (const char* key : {"ranking", "criteria", "answers"})
+  std::string keys;  // the answer keys of the kinds, for the refusal
+  for (const TaskKind* kind : task_kinds()) {
+    const std::string key(kind->answer_key());
     if (j.contains(key)) r.payload[key] = j.at(key);
-  if (r.payload.size() != 1) bad("an answer holds exactly one of 'ranking', 'criteria', 'answers'");
+    if (keys.find("'" + key + "'") == std::string::npos)
+      keys.append(keys.empty() ? "" : ", ").append("'").append(key).append("'");
+  }
+  if (r.payload.size() != 1) bad("an answer holds exactly one of " + keys);
   if (j.contains("display")) r.client["display"] = checked_answer_display(j.at("display"));
   if (j.contains("playback")) r.client["playback"] = checked_playback(j.at("playback"));
   if (j.contains("events")) r.client["events"] = checked_events(j.at("events"));
@@ -194,20 +96,11 @@ int discordant_pairs(const std::vector<std::vector<std::string>>& expected,
 }
 
 nlohmann::json validate_payload(const Task& task, const nlohmann::json& payload,
-                                const std::vector<std::string>& items_shown) {
-  switch (task.type) {
-    case TaskType::column_ranking:
-    case TaskType::row_ranking:
-      if (!payload.contains("ranking")) invalid("this task needs a 'ranking'");
-      return validate_ranking(task, payload.at("ranking"), items_shown);
-    case TaskType::criteria_form:
-      if (!payload.contains("criteria")) invalid("this task needs 'criteria'");
-      return validate_criteria(task, payload.at("criteria"));
-    case TaskType::questionnaire:
-      if (!payload.contains("answers")) invalid("this task needs 'answers'");
-      return validate_questionnaire(task, payload.at("answers"));
-  }
-  invalid("unknown task type");
+                                const nlohmann::json& shown) {
+  const std::string key(task.kind->answer_key());
+  if (!payload.contains(key))
+    invalid(cat({"this task needs ", key == "ranking" ? "a " : "", "'", key, "'"}));
+  return task.kind->check(task, shown, payload.at(key));
 }
 
 }  // namespace percept::server

@@ -12,8 +12,8 @@
 #include "api/dashboard_stats.hpp"
 #include "percept/analysis/responses.hpp"
 #include "percept/analysis/study.hpp"
-#include "percept/server/export.hpp"
 #include "percept/server/assignment.hpp"
+#include "percept/server/export.hpp"
 #include "percept/server/sqlite_store.hpp"
 #include "percept/server/study.hpp"
 
@@ -28,7 +28,7 @@ server::Study make_study() {
   for (const char* id : {"coherence", "continuity"}) {
     server::Task t;
     t.id = id;
-    t.type = server::TaskType::row_ranking;
+    t.kind = &server::task_kind("row_ranking");
     t.criterion = id;
     t.items = {std::string(id) + "-a", std::string(id) + "-b", std::string(id) + "-c",
                std::string(id) + "-d", std::string(id) + "-e"};

@@ -23,14 +23,14 @@ Study two_condition_study() {
   s.id = "unit";
   Task a;
   a.id = "S1";
-  a.type = TaskType::column_ranking;
+  a.kind = &task_kind("column_ranking");
   a.items = {"a1", "a2", "a3", "a4"};
   Task b = a;
   b.id = "S2";
   b.items = {"b1", "b2", "b3", "b4"};
   Task c;
   c.id = "criteria-S2";
-  c.type = TaskType::criteria_form;
+  c.kind = &task_kind("criteria_form");
   c.criteria_for = "S2";
   c.items = b.items;
   s.tasks = {a, b, c};

@@ -67,7 +67,7 @@ class StoreConformance : public ::testing::TestWithParam<StoreFactory> {
     s.id = "conformance";
     server::Task a;
     a.id = "S1";
-    a.type = server::TaskType::column_ranking;
+    a.kind = &server::task_kind("column_ranking");
     a.criterion = "distortion";
     a.items = {"a1", "a2", "a3", "a4"};
     server::Task b = a;
@@ -75,7 +75,7 @@ class StoreConformance : public ::testing::TestWithParam<StoreFactory> {
     b.items = {"b1", "b2", "b3", "b4"};
     server::Task c;
     c.id = "criteria-S2";
-    c.type = server::TaskType::criteria_form;
+    c.kind = &server::task_kind("criteria_form");
     c.criteria_for = "S2";
     c.items = b.items;
     s.tasks = {a, b, c};

@@ -10,7 +10,7 @@ namespace {
 Task column_task() {
   Task t;
   t.id = "S1";
-  t.type = TaskType::column_ranking;
+  t.kind = &task_kind("column_ranking");
   t.max_per_column = 3;
   t.items = {"a", "b", "c", "d", "e"};
   return t;
@@ -48,7 +48,7 @@ TEST(Validation, EveryItemExactlyOnce) {
 
 TEST(Validation, RowRankingIsStrict) {
   Task t = column_task();
-  t.type = TaskType::row_ranking;
+  t.kind = &task_kind("row_ranking");
   EXPECT_EQ(status_of(t, {{"ranking", {{"e"}, {"d"}, {"c"}, {"b"}, {"a"}}}}), 200);
   EXPECT_EQ(status_of(t, {{"ranking", {{"e", "d"}, {"c"}, {"b"}, {"a"}}}}), 422);
 }
@@ -61,7 +61,7 @@ TEST(Validation, ItemsAreThoseShownToThisParticipant) {
 
 TEST(Validation, CriteriaForm) {
   Task t;
-  t.type = TaskType::criteria_form;
+  t.kind = &task_kind("criteria_form");
   t.items = {"a", "b"};
   t.criteria = {"contrast", "sharpness", "scale"};
   const auto out = validate_payload(
@@ -90,7 +90,7 @@ TEST(Validation, CriteriaForm) {
 
 TEST(Validation, Questionnaire) {
   Task t;
-  t.type = TaskType::questionnaire;
+  t.kind = &task_kind("questionnaire");
   t.questions = {{"confidence", "choice", {}, {{"low", {}}, {"high", {}}}, true},
                  {"comments", "text", {}, {}, false}};
   EXPECT_EQ(status_of(t, {{"answers", {{"confidence", "high"}}}}), 200);

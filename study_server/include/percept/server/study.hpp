@@ -1,6 +1,7 @@
 #pragma once
 // A study: its definition (study.json, docs/formats.md "Study definition") and the stimuli of
 // its manifest (manifest.json), loaded once at start and read-only afterwards.
+#include <any>
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -11,13 +12,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "percept/server/task_kind.hpp"
+
 namespace percept::server {
 
 // Text in several languages: language code → text.
 using LocalText = std::map<std::string, std::string>;
-
-enum class TaskType { column_ranking, row_ranking, criteria_form, questionnaire };
-std::string to_string(TaskType type);
 
 struct StimulusFile {
   std::string path;  // relative to the study folder
@@ -54,10 +54,12 @@ struct Example {
   LocalText caption;
 };
 
+// A task of the study. Its kind (task_kind.hpp) reads, shows, checks and exports it; the fields
+// below the prompt are those of the first four kinds, a later kind keeps its own in `spec`.
 struct Task {
   std::string id;
-  TaskType type = TaskType::column_ranking;
-  std::string criterion;  // ranking tasks: what is ranked ("distortion", "flatness", ...)
+  const TaskKind* kind = nullptr;  // never null once loaded
+  std::string criterion;           // what is judged ("distortion", "flatness", ...); "" for forms
   LocalText prompt;
   std::vector<std::string> items;  // ranking tasks; criteria_form: the items of criteria_for
   int max_per_column = 1;          // column_ranking: at most this many tied items per column
@@ -70,10 +72,10 @@ struct Task {
   bool practice = false;          // shown and stored like any task, flagged in the export
   std::optional<CatchTrial> catch_trial;
   std::vector<Example> examples;
+  std::any spec;  // a kind's own fields (its file defines their type)
 
-  bool is_ranking() const {
-    return type == TaskType::column_ranking || type == TaskType::row_ranking;
-  }
+  std::string type() const { return std::string(kind->name()); }
+  bool is_ranking() const { return kind->ranks_items(); }
 };
 
 struct Condition {

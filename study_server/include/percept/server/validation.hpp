@@ -25,7 +25,7 @@ struct AnswerRequest {
   int position = 0;      // 1-based place of the task in the participant's sequence
   std::string task;
   double client_duration_ms = 0;
-  nlohmann::json payload;  // {"ranking": ...} | {"criteria": ...} | {"answers": ...}
+  nlohmann::json payload;  // {KEY: value}, KEY the answer key of a task kind
   // The optional page reports, checked for shape: display, playback, events, first_move_ms
   // (events[].item still holds the opaque id the page was given).
   nlohmann::json client = nlohmann::json::object();
@@ -55,10 +55,11 @@ inline constexpr std::size_t max_events = 5000;
 // Parses the body of an answer (throws RequestError 400 on malformed JSON or wrong types).
 AnswerRequest parse_answer_request(std::string_view body);
 
-// Checks the payload against the task; returns the canonical value to store (a ranking as an
-// array of groups, a criteria map or a questionnaire map). Throws RequestError 422.
+// Checks the payload against the task through its kind (task_kind.hpp); returns the canonical
+// value to store (a ranking as an array of groups, a criteria map, ...). `shown` is the
+// participant's presentation of the task (for a ranking, the items). Throws RequestError 422.
 nlohmann::json validate_payload(const Task& task, const nlohmann::json& payload,
-                                const std::vector<std::string>& items_shown);
+                                const nlohmann::json& shown);
 
 // The pairs of items strictly ordered one way in `expected` and strictly the other way in
 // `answer` (both lists of groups; items in one group are tied). For catch trials.
