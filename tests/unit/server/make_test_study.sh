@@ -3,6 +3,8 @@
 #   columns: the chapter-10 study (two sets of ten texture pairs, criteria form, questionnaire)
 #   rows:    the chapter-11 study (six stills, six looping videos in H.264 MP4 and VP9 WebM,
 #            one still example for the flatness task)
+#   choices: the same stimuli in two-alternative forced choices (forced_choice): every pair of
+#            three videos, and two explicit pairs of stills
 # Images and videos come from ffmpeg's lavfi test sources; the manifest lists their SHA-256.
 set -euo pipefail
 source "$(cd "$(dirname "$0")" && pwd)/../../support/lavfi_pair_sets.sh"
@@ -71,6 +73,28 @@ else
     items+=("{\"id\": \"video-$m\", \"label\": \"$m\", \"group\": \"$m\", \"kind\": \"video\", \"attributes\": {\"fps\": 25}, \"files\": {\"mp4\": {\"path\": \"clips/v_$i.mp4\", \"sha256\": \"$(sha clips/v_$i.mp4)\"}, \"webm\": {\"path\": \"clips/v_$i.webm\", \"sha256\": \"$(sha clips/v_$i.webm)\"}, \"poster\": {\"path\": \"clips/v_$i.png\", \"sha256\": \"$(sha clips/v_$i.png)\"}}}")
   done
   stills=$(IFS=,; echo "${still_ids[*]}") videos=$(IFS=,; echo "${video_ids[*]}")
+  if [[ $kind == choices ]]; then
+    cat > study.json <<JSON
+{
+  "format": "percept-study/1",
+  "id": "choices-test",
+  "languages": ["en", "fr"],
+  $texts,
+  "tasks": [
+    {"id": "coherence-pairs", "type": "forced_choice", "criterion": "coherent_motion",
+     "items": ["video-shower_door", "video-advection", "video-npr_gabor"],
+     "prompt": {"en": "In which animation does the pattern move more coherently with the object?", "fr": "Dans quelle animation le motif suit-il le mieux le mouvement de l'objet ?"}},
+    {"id": "flatness-pairs", "type": "forced_choice", "criterion": "flatness",
+     "pairs": [["still-shower_door", "still-texture_mapping"], ["still-dynamic_2d", "still-solid_texture"]],
+     "prompt": {"en": "Which image looks flatter?", "fr": "Quelle image semble la plus plate ?"}},
+    $questionnaire
+  ],
+  "conditions": [{"id": "pairs", "tasks": ["coherence-pairs", "flatness-pairs", "questionnaire"]}],
+  "display": {"scale": 1},
+  "completion": {"code": "C0DE-2AFC", "redirect": ""}
+}
+JSON
+  else
   cat > study.json <<JSON
 {
   "format": "percept-study/1",
@@ -95,6 +119,7 @@ else
   "completion": {"code": "C0DE-11", "redirect": ""}
 }
 JSON
+  fi
 fi
 {
   echo '{"format": "percept-manifest/1", "study_id": "test", "config_hash": "test", "items": ['

@@ -21,6 +21,10 @@ inline nlohmann::json valid_answer(const nlohmann::json& task, const std::string
     nlohmann::json c = nlohmann::json::object();
     for (const auto& item : task["items"]) c[item["id"].get<std::string>()] = {{"contrast", true}};
     a["criteria"] = c;
+  } else if (type == "forced_choice") {  // the left item of each pair
+    nlohmann::json choices = nlohmann::json::array();
+    for (const auto& pair : task["pairs"]) choices.push_back(pair[0]);
+    a["choices"] = choices;
   } else {
     a["answers"] = {{"confidence", "high"}};
   }

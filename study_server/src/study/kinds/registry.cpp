@@ -10,14 +10,13 @@ const TaskKind& column_ranking_kind();
 const TaskKind& row_ranking_kind();
 const TaskKind& criteria_form_kind();
 const TaskKind& questionnaire_kind();
+const TaskKind& forced_choice_kind();
 }  // namespace kinds
 
 const std::vector<const TaskKind*>& task_kinds() {
   static const std::vector<const TaskKind*> all = {
-      &kinds::column_ranking_kind(),
-      &kinds::row_ranking_kind(),
-      &kinds::criteria_form_kind(),
-      &kinds::questionnaire_kind(),
+      &kinds::column_ranking_kind(), &kinds::row_ranking_kind(),   &kinds::criteria_form_kind(),
+      &kinds::questionnaire_kind(),  &kinds::forced_choice_kind(),
   };
   return all;
 }
