@@ -276,7 +276,7 @@ async function next() {
       next();
     },
   };
-  await RENDERERS[task.type](root, task, ctx);
+  await TASK_KINDS[task.type](root, task, ctx);
 }
 
 function loadFailed() {

@@ -1,4 +1,4 @@
-// One renderer per task type. Each draws the task into `root` from files already in memory
+// One renderer per task type (the table TASK_KINDS at the end). Each draws the task into `root` from files already in memory
 // (ctx.urls: stimulus URL → object URL, see preload.js) and calls ctx.done(payload) when the
 // participant continues. ctx.draft restores an arrangement after a reload; ctx.save(draft)
 // keeps it. Judged media carry the class "judged" and are drawn at the study's display scale.
@@ -329,4 +329,6 @@ function renderQuestionnaire(root, task, ctx) {
   ctx.started();
 }
 
-const RENDERERS = { column_ranking: renderColumnRanking, row_ranking: renderRowRanking, criteria_form: renderCriteriaForm, questionnaire: renderQuestionnaire };
+// The table of task kinds the page can show: type → renderer. A kind of its own file (web/kinds/)
+// adds itself here when index.html loads it, after this file.
+const TASK_KINDS = { column_ranking: renderColumnRanking, row_ranking: renderRowRanking, criteria_form: renderCriteriaForm, questionnaire: renderQuestionnaire };

@@ -15,7 +15,7 @@ endfunction()
 
 # The participant pages on a synthetic study: the flows, synced playback, and what a participant
 # sees at 1366×768, 1920×1080 and on a phone (size, direction, blinding, slow networks, axe-core).
-foreach(case column_ranking row_ranking touch sync presentation_rows presentation_columns)
+foreach(case column_ranking row_ranking touch sync presentation_rows presentation_columns forced_choice)
   percept_add_browser_test(${case} 180 browser)
 endforeach()
 # The analysis report as a reader sees it (analysis/, docs/analysis.md).

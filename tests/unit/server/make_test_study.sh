@@ -89,7 +89,7 @@ else
      "prompt": {"en": "Which image looks flatter?", "fr": "Quelle image semble la plus plate ?"}},
     $questionnaire
   ],
-  "conditions": [{"id": "pairs", "tasks": ["coherence-pairs", "flatness-pairs", "questionnaire"]}],
+  "conditions": [{"id": "cond-2afc", "tasks": ["coherence-pairs", "flatness-pairs", "questionnaire"]}],
   "display": {"scale": 1},
   "completion": {"code": "C0DE-2AFC", "redirect": ""}
 }
