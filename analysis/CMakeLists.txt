@@ -11,6 +11,7 @@ add_library(percept_analysis
   src/bootstrap_counts.cpp
   src/plackett_luce.cpp
   src/pairwise.cpp
+  src/forced_choice.cpp
   src/plan.cpp
   src/input.cpp
   src/responses.cpp

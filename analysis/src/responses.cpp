@@ -55,6 +55,19 @@ Trial parse_trial(const json& t, const std::string& at) {
       trial.ranking.push_back(std::move(group));
     }
   }
+  if (t.contains("choices") && !t["choices"].is_null()) {
+    const json& c = t["choices"];
+    if (!c.is_array()) throw RuntimeError(at + ": \"choices\" must be a list of pairs");
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const std::string cat = at + ".choices[" + std::to_string(i) + "]";
+      if (!c[i].is_object()) throw RuntimeError(cat + " must be {\"left\", \"right\", \"chosen\"}");
+      Choice choice{get_string(c[i], "left", cat, true), get_string(c[i], "right", cat, true),
+                    get_string(c[i], "chosen", cat, true)};
+      if (choice.chosen != choice.left && choice.chosen != choice.right)
+        throw RuntimeError(cat + ": \"chosen\" must be its left or right item");
+      trial.choices.push_back(std::move(choice));
+    }
+  }
   return trial;
 }
 

@@ -10,6 +10,7 @@
 
 #include "percept/analysis/case_v.hpp"
 #include "percept/analysis/correlation.hpp"
+#include "percept/analysis/forced_choice.hpp"
 #include "percept/analysis/input.hpp"
 #include "percept/analysis/normality.hpp"
 #include "percept/analysis/plackett_luce.hpp"
@@ -575,6 +576,9 @@ json analyze_study(const std::vector<Participant>& participants,
   out["external_methods"] = json::array();
   for (const auto& [group, label] : external)
     out["external_methods"].push_back({{"group", group}, {"label", label}});
+  // The forced-choice kind's hook (forced_choice.hpp): present only when the study has some.
+  const json choices = forced_choice_summary(included);
+  if (!choices["tasks"].empty()) out["forced_choice"] = choices;
   return out;
 }
 

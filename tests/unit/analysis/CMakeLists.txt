@@ -29,3 +29,6 @@ percept_add_test(analysis_chapter11_report_test LABELS integration
                  SOURCES chapter11_report_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
 add_dependencies(analysis_chapter11_report_test percept)
+# The forced-choice analysis hook (binomial test vs scipy, counts, Case V).
+percept_add_test(analysis_forced_choice_test LABELS unit SOURCES forced_choice_test.cpp
+                 LIBS percept_analysis nlohmann_json::nlohmann_json)

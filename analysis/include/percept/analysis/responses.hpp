@@ -10,10 +10,16 @@
 
 namespace percept::analysis {
 
+// One pair of a forced choice (forced_choice): the items as shown and the one chosen.
+struct Choice {
+  std::string left, right, chosen;
+};
+
 struct Trial {
   std::string task, type, criterion, trial_id;
   int position = 0;  // 1-based place of the task in the participant's sequence
   std::vector<std::vector<std::string>> ranking;  // groups of tied item ids, first = position 1
+  std::vector<Choice> choices;                    // a forced choice's pairs, in the order shown
   std::optional<double> client_ms, server_ms;
 };
 
