@@ -1,14 +1,17 @@
 // The two-alternative forced choice (forced_choice) as a participant does it, at 1366×768 (mouse),
 // 1920×1080 in French (keyboard) and on a 390×844 phone (touch, a throttled network): one pair at
-// a time, the question in words, the two items labelled A (left) and B (right), videos looping
+// a time, the question in words, the two items labelled A (left) and B (right; stacked A above B
+// on the phone), drawn at the display scale, videos looping
 // together, Continue only once one is chosen, no item id or method name on the page; then the
 // export holds each choice with the sides shown, under the real ids.
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { makeStudy, startServer, launch, cleanup, axe, throttle, waitTask, shot, unblinding, visibleNames, blindIds, exportResponses } from "./harness.mjs";
+import { makeStudy, startServer, launch, cleanup, axe, throttle, waitTask, shot, unblinding, visibleNames, blindIds, exportResponses, editStudy } from "./harness.mjs";
 
 const dir = makeStudy("choices");
+// 64×48 stimuli at 8 device pixels per pixel: side by side on a computer, stacked on the phone.
+editStudy(dir, (s) => { s.display.scale = 8; });
 const study = JSON.parse(readFileSync(join(dir, "study", "study.json"), "utf8"));
 const blind = unblinding(dir);
 const server = await startServer(dir);
@@ -45,8 +48,13 @@ try {
         assert.ok((await page.textContent(".fc-counter")).includes(String(n)), `${where}: which pair of how many`);
         const options = await page.$$eval(".fc-option", (bs) => bs.map((b) => { const r = b.getBoundingClientRect(); return { id: b.dataset.id, label: b.textContent, x: r.x, y: r.y, bottom: r.bottom, right: r.right }; }));
         assert.equal(options.length, 2, `${where}: two items`);
+        const widths = await page.$$eval(".fc-option", (bs) => bs.map((b) => b.getBoundingClientRect().width));
+        assert.ok(Math.abs(widths[0] - widths[1]) < 1, `${where}: both cards the same size (${widths})`);
         assert.ok(options[0].label.includes("A") && options[1].label.includes("B"), `${where}: labelled A and B (${options.map((o) => o.label)})`);
         const layout = await page.getAttribute(".task", "data-layout");
+        assert.equal(layout, vp.how === "touch" ? "stacked" : "side_by_side", `${where}: layout`);
+        const drawn = await page.$eval(".fc-option .judged", (m) => m.getBoundingClientRect().width * devicePixelRatio);
+        assert.ok(Math.abs(drawn - 64 * 8) < 1, `${where}: drawn at the display scale (${drawn} device px)`);
         if (layout === "side_by_side") assert.ok(options[0].right <= options[1].x, `${where}: A is left of B`);
         else assert.equal(layout, "stacked", `${where}: layout ${layout}`), assert.ok(options[0].bottom <= options[1].y, `${where}: A above B`);
         const vh = await page.evaluate(() => innerHeight);

@@ -21,10 +21,11 @@ document.head.appendChild(el("style", { text: `
 .fc-counter { color: var(--muted); margin: 0 0 .5rem; }
 .fc-pair { display: flex; gap: 16px; justify-content: center; align-items: flex-start; margin: .5rem 0 1rem; }
 .fc-pair.stacked { flex-direction: column; align-items: center; }
-.fc-option { display: flex; flex-direction: column; align-items: center; gap: .4rem; padding: 8px; background: #fff; border: 3px solid #bbb; border-radius: .4rem; cursor: pointer; color: var(--fg); font: inherit; }
+.fc-option { -webkit-tap-highlight-color: transparent; user-select: none; display: flex; flex-direction: column; align-items: center; gap: .4rem; padding: 8px; background: #fff; border: 3px solid #bbb; border-radius: .4rem; cursor: pointer; color: var(--fg); font: inherit; }
 .fc-option:hover { border-color: var(--accent); }
 .fc-option.chosen { border-color: var(--select); box-shadow: 0 0 0 3px var(--select); }
-.fc-option.chosen .fc-label::after { content: " ✓"; color: var(--select); font-weight: 700; }
+.fc-label::after { content: " ✓"; color: var(--select); font-weight: 700; visibility: hidden; }
+.fc-option.chosen .fc-label::after { visibility: visible; }
 .fc-media { line-height: 0; }
 .fc-media video, .fc-media img { display: block; max-width: none; pointer-events: none; }
 .fc-label { font-size: 1rem; }
@@ -55,6 +56,10 @@ async function renderForcedChoice(root, task, ctx) {
     ctx.layout = tooSmall ? "too_small" : stacked ? "stacked" : "side_by_side";
     root.dataset.layout = ctx.layout;
     options.forEach((o, k) => { o.side.textContent = `(${t(lang, stacked ? (k ? "fc_bottom" : "fc_top") : (k ? "fc_right" : "fc_left"))})`; });
+    // Two cards of one size, so that neither looks favoured.
+    options.forEach((o) => { o.button.style.minWidth = ""; });
+    const widest = Math.max(...options.map((o) => o.button.getBoundingClientRect().width));
+    options.forEach((o) => { o.button.style.minWidth = `${Math.ceil(widest)}px`; });
   };
 
   const choose = (k) => {
