@@ -25,7 +25,8 @@ TEST(ForcedChoiceAnalysis, BinomialTestMatchesScipy) {
 }
 
 TEST(ForcedChoiceAnalysis, CountsEachPairTheSideAndScalesTheItems) {
-  // Four judges; x beats y 4-0, y beats z 3-1, x beats z 4-0; judges 2 and 4 see every pair flipped.
+  // Four judges; x beats y 4-0, y beats z 3-1, x beats z 4-0; judges 2 and 4 see every pair
+  // flipped.
   std::vector<Participant> people(4);
   for (std::size_t j = 0; j < people.size(); ++j) {
     Trial t;
