@@ -155,6 +155,8 @@ TEST(ForcedChoice, AnswersAreCheckedAgainstThePairsShown) {
   EXPECT_EQ(status({{"choices", {"a", 3, "c"}}}), 400);          // not an id
   EXPECT_EQ(status({{"choices", "a"}}), 400);                    // not a list
   EXPECT_EQ(status({{"ranking", {{"a"}, {"b"}, {"c"}}}}), 422);  // another kind's answer
+  // A presentation that is not pairs (as the fuzzer passes task.items) is refused, not a crash.
+  EXPECT_THROW(validate_payload(t, {{"choices", {"a", "b", "c"}}}, t.items), RequestError);
   try {
     validate_payload(t, {{"choices", {"a", "b", "c"}}}, shown);
   } catch (const RequestError& e) {

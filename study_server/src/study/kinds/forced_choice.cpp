@@ -130,6 +130,8 @@ class ForcedChoiceKind : public TaskKind {
       if (!answer[i].is_string()) bad(at + " must be an item id");
       const std::string chosen = answer[i].get<std::string>();
       const auto& pair = shown[i];
+      if (!pair.is_array() || pair.size() != 2)  // a presentation this kind did not draw
+        invalid("this participant was shown no pair " + std::to_string(i + 1));
       if (chosen != pair[0] && chosen != pair[1])
         invalid(cat(
             {at, ": '", chosen.substr(0, 64), "' is not an item of pair ", std::to_string(i + 1)}));
