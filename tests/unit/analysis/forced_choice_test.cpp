@@ -67,5 +67,28 @@ TEST(ForcedChoiceAnalysis, CountsEachPairTheSideAndScalesTheItems) {
   EXPECT_TRUE(forced_choice_summary({})["tasks"].empty());
 }
 
+// The export's forced-choice trials are read with their choices; a bad one names its place.
+TEST(ForcedChoiceAnalysis, ResponsesReadTheChoices) {
+  const std::string line =
+      R"({"participant":"P0001","status":"completed","trials":[{"task":"pairs","type":"forced_choice",)"
+      R"("criterion":"flatness","choices":[{"left":"x","right":"y","chosen":"y"}]}]})";
+  const auto people = parse_responses(line, "r.jsonl");
+  ASSERT_EQ(people.size(), 1u);
+  ASSERT_EQ(people[0].trials.size(), 1u);
+  ASSERT_EQ(people[0].trials[0].choices.size(), 1u);
+  EXPECT_EQ(people[0].trials[0].choices[0].chosen, "y");
+  EXPECT_TRUE(people[0].trials[0].ranking.empty());
+  std::string bad = line;
+  bad.replace(bad.find(R"("chosen":"y")"), 12, R"("chosen":"z")");
+  try {
+    parse_responses(bad, "r.jsonl");
+    ADD_FAILURE() << "a choice of neither item must be refused";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("r.jsonl: line 1: trials[0].choices[0]"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace percept::analysis
