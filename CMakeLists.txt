@@ -24,6 +24,7 @@ include(PerceptTesting)
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(formats)
 add_subdirectory(renderer)
 add_subdirectory(metrics)
 add_subdirectory(analysis)

@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(formats)
 add_subdirectory(analysis)
 add_subdirectory(metrics)
 add_subdirectory(render)

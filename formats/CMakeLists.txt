@@ -1,0 +1,9 @@
+# libpercept_formats: the contracts between the parts (docs/formats.md): the CSV codec, the
+# stimulus manifest, the version stamp. It depends on core and header-only libraries only, so
+# that every verb can use it without loading anything heavy.
+add_library(percept_formats
+  src/csv.cpp)
+target_include_directories(percept_formats PUBLIC include)
+target_link_libraries(percept_formats
+  PUBLIC percept_core nlohmann_json::nlohmann_json
+  PRIVATE percept_warnings)

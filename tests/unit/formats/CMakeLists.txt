@@ -1,0 +1,3 @@
+percept_add_test(formats_unit_tests LABELS unit
+  SOURCES csv_test.cpp
+  LIBS percept_formats)
