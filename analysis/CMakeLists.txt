@@ -22,4 +22,4 @@ add_library(percept_analysis
   cli/plan_command.cpp
   cli/register.cpp)
 target_include_directories(percept_analysis PUBLIC include)
-target_link_libraries(percept_analysis PUBLIC percept_core nlohmann_json::nlohmann_json PRIVATE percept_warnings Boost::headers Eigen3::Eigen Threads::Threads)
+target_link_libraries(percept_analysis PUBLIC percept_core percept_formats nlohmann_json::nlohmann_json PRIVATE percept_warnings Boost::headers Eigen3::Eigen Threads::Threads)

@@ -32,7 +32,7 @@ add_library(percept_metrics
   cli/batch_command.cpp)
 target_include_directories(percept_metrics PUBLIC include)
 target_link_libraries(percept_metrics
-  PUBLIC percept_core
+  PUBLIC percept_core percept_formats
   PRIVATE percept_warnings OpenImageIO::OpenImageIO opencv_core Eigen3::Eigen
   Threads::Threads)
 add_subdirectory(temporal)

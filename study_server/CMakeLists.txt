@@ -27,7 +27,7 @@ target_compile_definitions(percept_server PRIVATE
   PERCEPT_DEFAULT_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
   BOOST_BEAST_USE_STD_STRING_VIEW)
 target_link_libraries(percept_server
-  PUBLIC percept_core
+  PUBLIC percept_core percept_formats
   PRIVATE percept_analysis percept_warnings Boost::headers SQLite::SQLite3 PkgConfig::LIBPQ
           OpenSSL::Crypto
           Threads::Threads)

@@ -8,6 +8,7 @@
 
 #include "percept/analysis/plackett_luce.hpp"
 #include "percept/core/errors.hpp"
+#include "percept/formats/csv.hpp"
 
 namespace percept::analysis {
 namespace {
@@ -18,41 +19,6 @@ std::string slurp(const std::string& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
-// One CSV line into cells (double quotes quote, "" is a quote).
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.push_back(trim(cur));
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  cells.push_back(trim(cur));
-  return cells;
 }
 
 // A finite number or a sentence saying what is wrong with it.
@@ -81,16 +47,10 @@ bool parse_number(const std::string& cell, double& value, std::string& why) {
 }  // namespace
 
 RankingMatrix parse_ranking_csv(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
-  std::string line;
-  std::size_t row = 0;
   std::vector<std::string> header;
   RankingMatrix matrix;
   std::vector<double> pos;
-  while (std::getline(in, line)) {
-    ++row;
-    if (trim(line).empty()) continue;
-    auto cells = split_csv(line);
+  for (auto& [row, cells] : formats::csv::parse(text, name, {.trim = true})) {
     if (header.empty()) {
       header = cells;
       for (std::size_t c = 0; c < header.size(); ++c)
@@ -124,14 +84,8 @@ RankingMatrix read_ranking_csv(const std::string& path) {
 }
 
 PartialRankings parse_partial_ranking_csv(const std::string& text, const std::string& name) {
-  std::istringstream in(text);
-  std::string line;
-  std::size_t row = 0;
   PartialRankings out;
-  while (std::getline(in, line)) {
-    ++row;
-    if (trim(line).empty()) continue;
-    const auto cells = split_csv(line);
+  for (const auto& [row, cells] : formats::csv::parse(text, name, {.trim = true})) {
     if (out.items.empty()) {
       for (std::size_t c = 0; c < cells.size(); ++c)
         if (cells[c].empty())

@@ -10,6 +10,7 @@
 #include "percept/analysis/study.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/core/json_output.hpp"
+#include "percept/formats/csv.hpp"
 #include "svg.hpp"
 
 namespace percept::analysis {
@@ -48,19 +49,10 @@ std::string f_p(const json& w) {
   return w.contains("p") ? f(w["p"]) : "–";
 }
 
-// CSV cell: quoted when needed; cells that a spreadsheet would run as a formula are prefixed.
-std::string cell(const std::string& s) {
-  std::string v = s;
-  if (!v.empty() && (v[0] == '=' || v[0] == '+' || v[0] == '-' || v[0] == '@') &&
-      !(v.size() > 1 && (std::isdigit(static_cast<unsigned char>(v[1])) || v[1] == '.')))
-    v = "'" + v;
-  if (v.find_first_of(",\"\n") == std::string::npos) return v;
-  std::string q = "\"";
-  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
+// A table cell: strings through the codec with the formula guard (a person opens these files in
+// a spreadsheet), numbers as JSON writes them, missing and non-finite values empty.
 std::string cell(const json& v) {
-  if (v.is_string()) return cell(v.get<std::string>());
+  if (v.is_string()) return formats::csv::cell(v.get<std::string>(), formats::csv::Guard::formula);
   if (v.is_null()) return "";
   if (v.is_number_float() && !std::isfinite(v.get<double>())) return "";
   return v.dump();

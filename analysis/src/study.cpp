@@ -16,6 +16,7 @@
 #include "percept/analysis/plan.hpp"
 #include "percept/analysis/ranking.hpp"
 #include "percept/core/errors.hpp"
+#include "percept/formats/csv.hpp"
 
 namespace percept::analysis {
 namespace {
@@ -374,34 +375,6 @@ std::string display_label(const ManifestItem& item) {
 
 namespace {
 
-// One CSV record (RFC 4180: quoted cells may hold commas and doubled quotes), cells trimmed.
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells(1);
-  bool quoted = false;
-  for (std::size_t k = 0; k < line.size(); ++k) {
-    const char c = line[k];
-    if (quoted) {
-      if (c == '"' && k + 1 < line.size() && line[k + 1] == '"')
-        cells.back() += line[++k];
-      else if (c == '"')
-        quoted = false;
-      else
-        cells.back() += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else if (c != '\r') {
-      cells.back() += c;
-    }
-  }
-  for (auto& cell : cells) {
-    const auto a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
-    cell = a == std::string::npos ? "" : cell.substr(a, b - a + 1);
-  }
-  return cells;
-}
-
 // Columns that describe an item rather than measure it (`percept metric batch` writes `group`).
 bool descriptive_column(const std::string& name) {
   return name == "group" || name == "label" || name == "kind";
@@ -410,16 +383,14 @@ bool descriptive_column(const std::string& name) {
 }  // namespace
 
 MetricTable read_metrics_csv(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw RuntimeError("cannot read '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
   MetricTable t;
   std::vector<std::size_t> columns;  // the metric columns, in the header's order
-  std::size_t header_cells = 0, row = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto cells = split_csv(line);
+  std::size_t header_cells = 0;
+  for (const auto& [row, cells] : formats::csv::parse(text.str(), path, {.trim = true})) {
     if (header_cells == 0) {
       header_cells = cells.size();
       for (std::size_t c = 1; c < cells.size(); ++c)

@@ -5,18 +5,12 @@
 #include "../common/parallel.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/core/progress.hpp"
+#include "percept/formats/csv.hpp"
 #include "percept/metrics/batch.hpp"
 #include "percept/metrics/image_io.hpp"
 #include "percept/metrics/registry.hpp"
 
 namespace percept::metrics {
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string quoted = "\"";
-  for (char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
 
 std::string format_number(double v) {
   if (std::isnan(v)) return "nan";
@@ -62,10 +56,10 @@ void write_csv(const std::filesystem::path& file, const BatchTable& table) {
   std::ofstream out(file, std::ios::binary);
   if (!out) throw RuntimeError("cannot write '" + file.string() + "'");
   out << "id,group";
-  for (const auto& m : table.metrics) out << ',' << csv_cell(m);
+  for (const auto& m : table.metrics) out << ',' << formats::csv::cell(m);
   out << '\n';
   for (std::size_t i = 0; i < table.items.size(); ++i) {
-    out << csv_cell(table.items[i].id) << ',' << csv_cell(table.items[i].group);
+    out << formats::csv::join({table.items[i].id, table.items[i].group});
     for (double v : table.values[i]) out << ',' << format_number(v);
     out << '\n';
   }

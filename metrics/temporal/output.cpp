@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "percept/core/errors.hpp"
+#include "percept/formats/csv.hpp"
 #include "percept/metrics/batch.hpp"
 #include "percept/metrics/temporal.hpp"
 #include "report_svg.hpp"
@@ -33,7 +34,7 @@ void write_outputs(const fs::path& dir, const std::vector<StimulusMeasures>& all
            "flat_orientation,flat_anisotropy,flat_ace,flow_seconds\n";
     for (const auto& s : all)
       for (const auto& f : s.per_frame)
-        csv << csv_cell(s.id) << ',' << csv_cell(s.group) << ',' << f.frame << ','
+        csv << formats::csv::join({s.id, s.group}) << ',' << f.frame << ','
             << format_number(f.coherence) << ',' << format_number(f.coherence_normal) << ','
             << format_number(f.epe_px) << ',' << format_number(f.motion_px) << ','
             << format_number(f.residual) << ',' << format_number(f.continuous) << ',' << f.pops
@@ -49,7 +50,7 @@ void write_outputs(const fs::path& dir, const std::vector<StimulusMeasures>& all
            "flat_scale,"
            "flat_orientation,flat_anisotropy,flat_ace,flow,flow_seconds\n";
     for (const auto& s : all)
-      csv << csv_cell(s.id) << ',' << csv_cell(s.group) << ',' << s.frames << ','
+      csv << formats::csv::join({s.id, s.group}) << ',' << s.frames << ','
           << format_number(s.coherence) << ',' << format_number(s.coherence_normal) << ','
           << format_number(s.epe_px) << ',' << format_number(s.motion_px) << ','
           << format_number(s.residual) << ',' << format_number(s.continuous) << ',' << s.pops << ','

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ctime>
 
+#include "percept/formats/csv.hpp"
 #include "percept/server/store.hpp"
 
 namespace percept::server {
@@ -75,6 +76,11 @@ nlohmann::json participant_json(const Participant& p, const std::vector<StoredTr
           {"forms", forms},
           {"criteria", criteria},
           {"questionnaire", questionnaire}};
+}
+
+// A cell of the export: a person opens it in a spreadsheet, so formulas are defused.
+std::string csv_cell(const std::string& value) {
+  return formats::csv::cell(value, formats::csv::Guard::formula);
 }
 
 std::string number(double v) {
@@ -188,20 +194,6 @@ std::string appended_cells(const Participant& p, bool exclude, const StoredTrial
 }
 
 }  // namespace
-
-std::string csv_cell(const std::string& value) {
-  std::string v = value;
-  if (!v.empty() &&
-      (v[0] == '=' || v[0] == '+' || v[0] == '-' || v[0] == '@' || v[0] == '\t' || v[0] == '\r'))
-    v.insert(v.begin(), '\'');
-  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
-  std::string quoted = "\"";
-  for (char c : v) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + '"';
-}
 
 std::size_t export_responses(Store& db, ExportFormat format, std::ostream& out) {
   std::size_t count = 0;

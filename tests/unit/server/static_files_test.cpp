@@ -1,11 +1,10 @@
 // Static files: the path checks that keep requests inside the served folder, Range parsing,
-// MIME types and the CSV formula guard.
+// MIME types (the CSV formula guard: tests/unit/formats/csv_test.cpp).
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "http/static_files.hpp"
-#include "percept/server/export.hpp"
 #include "server_process.hpp"
 
 namespace percept::server::http {
@@ -65,17 +64,6 @@ TEST(StaticFiles, MimeTypes) {
   EXPECT_EQ(mime_type("x.png"), "image/png");
   EXPECT_EQ(mime_type("x.js"), "text/javascript; charset=utf-8");
   EXPECT_EQ(mime_type("x.unknown"), "application/octet-stream");
-}
-
-TEST(Export, CsvCellsCannotBeFormulas) {
-  EXPECT_EQ(csv_cell("plain"), "plain");
-  EXPECT_EQ(csv_cell("=1+2"), "'=1+2");
-  EXPECT_EQ(csv_cell("+cmd"), "'+cmd");
-  EXPECT_EQ(csv_cell("-2"), "'-2");
-  EXPECT_EQ(csv_cell("@SUM(A1)"), "'@SUM(A1)");
-  EXPECT_EQ(csv_cell("a,b"), "\"a,b\"");
-  EXPECT_EQ(csv_cell("say \"hi\""), "\"say \"\"hi\"\"\"");
-  EXPECT_EQ(csv_cell("=HYPERLINK(\"x\")"), "\"'=HYPERLINK(\"\"x\"\")\"");
 }
 
 }  // namespace

@@ -32,11 +32,8 @@ BatchTable run_batch(const std::vector<PairItem>& items, const std::vector<std::
 // values spelled inf, -inf, nan (what strtod reads back).
 std::string format_number(double v);
 
-// A text cell as every metrics CSV writes it (RFC 4180): quoted, with doubled quotes, when it
-// holds a comma, quote or line break.
-std::string csv_cell(const std::string& s);
-
-// CSV: header "id,group,<metric>...", numbers by format_number, text by csv_cell.
+// CSV: header "id,group,<metric>...", numbers by format_number, text cells by the formats
+// codec without the formula guard (only programs read it).
 void write_csv(const std::filesystem::path& file, const BatchTable& table);
 
 }  // namespace percept::metrics

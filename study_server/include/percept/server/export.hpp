@@ -14,8 +14,4 @@ enum class ExportFormat { json, csv };
 // Writes every participant of `db`; returns how many were written.
 std::size_t export_responses(Store& db, ExportFormat format, std::ostream& out);
 
-// A CSV cell: quoted when needed, and prefixed with ' when it starts like a spreadsheet formula
-// (= + - @, tab, carriage return), so that opening the file cannot run anything.
-std::string csv_cell(const std::string& value);
-
 }  // namespace percept::server
