@@ -2,7 +2,9 @@
 # stimulus manifest, the version stamp. It depends on core and header-only libraries only, so
 # that every verb can use it without loading anything heavy.
 add_library(percept_formats
-  src/csv.cpp)
+  src/csv.cpp
+  src/manifest.cpp
+  src/version.cpp)
 target_include_directories(percept_formats PUBLIC include)
 target_link_libraries(percept_formats
   PUBLIC percept_core nlohmann_json::nlohmann_json

@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "percept/core/errors.hpp"
+#include "percept/formats/manifest.hpp"
+#include "percept/formats/version.hpp"
 
 namespace percept::analysis {
 namespace {
@@ -77,8 +79,9 @@ std::vector<Participant> parse_responses(const std::string& text, const std::str
     }
     if (!o.is_object()) throw RuntimeError(at + " is not a JSON object");
     const std::string format = get_string(o, "format", at, false);
-    if (!format.empty() && format != "percept-responses/1")
-      throw RuntimeError(at + ": unknown format '" + format + "' (expected percept-responses/1)");
+    if (!format.empty() && format != formats::responses_format)
+      throw RuntimeError(at + ": unknown format '" + format + "' (expected " +
+                         std::string(formats::responses_format) + ")");
     Participant p;
     p.id = get_string(o, "participant", at, true);
     p.status = get_string(o, "status", at, false);
@@ -127,32 +130,13 @@ std::vector<Participant> read_responses(const std::string& path) {
 }
 
 std::map<std::string, ManifestItem> read_manifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw RuntimeError("cannot read '" + path + "'");
-  json m;
-  try {
-    m = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw RuntimeError(path + " is not valid JSON (" + std::string(e.what()) + ")");
-  }
-  if (!m.is_object() || !m.contains("items") || !m["items"].is_array())
-    throw RuntimeError(path + ": $.items must be a list of items");
   std::map<std::string, ManifestItem> out;
-  for (std::size_t i = 0; i < m["items"].size(); ++i) {
-    const json& it = m["items"][i];
-    const std::string at = path + ": $.items[" + std::to_string(i) + "]";
-    ManifestItem item;
-    item.id = get_string(it, "id", at, true);
-    item.label = get_string(it, "label", at, false);
-    item.group = get_string(it, "group", at, false);
-    item.kind = get_string(it, "kind", at, false);
-    if (item.label.empty()) item.label = item.id;
-    if (it.contains("attributes") && it["attributes"].is_object()) {
-      const json& a = it["attributes"];
-      item.external =
-          a.contains("external") && a["external"].is_boolean() && a["external"].get<bool>();
-      if (a.contains("scene") && a["scene"].is_string()) item.scene = a["scene"];
-    }
+  for (const auto& it : formats::read_manifest(path).items) {
+    const json& a = it.attributes;
+    ManifestItem item{it.id, it.label, it.group, it.kind, "", false};
+    item.external =
+        a.contains("external") && a["external"].is_boolean() && a["external"].get<bool>();
+    if (a.contains("scene") && a["scene"].is_string()) item.scene = a["scene"];
     out[item.id] = item;
   }
   return out;

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cctype>
 
-#include "../common/manifest.hpp"
 #include "percept/core/config.hpp"
 #include "percept/core/errors.hpp"
+#include "percept/formats/manifest.hpp"
 #include "percept/metrics/image_io.hpp"
 #include "percept/metrics/temporal.hpp"
 
@@ -161,31 +161,35 @@ Sequence load_frames(const fs::path& frames, const fs::path& buffers, bool loop)
 }
 
 std::vector<Sequence> load_manifest(const fs::path& manifest) {
-  const auto doc = open_manifest(manifest);
-  auto root = doc.root();
+  const auto m = formats::read_manifest(manifest);
   const auto folder = manifest.parent_path();
   std::vector<Sequence> out;
-  for (auto item : root.array("items")) {
-    const auto kind = item.string("kind");
-    if (kind != "still" && kind != "video") continue;
-    auto files = item.object("files");
-    fs::path buffers;
+  for (std::size_t i = 0; i < m.items.size(); ++i) {
+    const auto& item = m.items[i];
+    if (item.kind != "still" && item.kind != "video") continue;
+    const std::string at = "/items/" + std::to_string(i);
+    const auto& attributes = item.attributes;
     bool loop = false;
-    if (auto attributes = item.optional("attributes")) {
-      loop = attributes->boolean("loop", false);
-      if (auto b = attributes->optional("buffers")) buffers = folder / b->string("path");
+    if (attributes.contains("loop")) {
+      if (!attributes["loop"].is_boolean())
+        formats::fail(m, at + "/attributes/loop", "expected true or false");
+      loop = attributes["loop"].get<bool>();
     }
-    fs::path frames;
-    if (kind == "still") {
-      if (!files.has("image")) files.fail("a still item needs the file role 'image'");
-      frames = folder / files.object("image").string("path");
-    } else {
-      if (!files.has("frames")) files.fail("a video item needs the file role 'frames' (a folder)");
-      frames = folder / files.object("frames").string("path");
+    fs::path buffers;
+    if (attributes.contains("buffers")) {
+      const auto& b = attributes["buffers"];
+      if (!b.is_object() || !b.contains("path") || !b["path"].is_string())
+        formats::fail(m, at + "/attributes/buffers", "expected an object with a \"path\" string");
+      buffers = folder / b["path"].get<std::string>();
     }
-    Sequence s = load_frames(frames, buffers, loop);
-    s.id = item.string("id");
-    s.group = item.string("group", "");
+    const char* role = item.kind == "still" ? "image" : "frames";
+    if (!item.files.count(role))
+      formats::fail(m, at + "/files",
+                    item.kind == "still" ? "a still item needs the file role 'image'"
+                                         : "a video item needs the file role 'frames' (a folder)");
+    Sequence s = load_frames(folder / item.files.at(role).path, buffers, loop);
+    s.id = item.id;
+    s.group = item.group;
     out.push_back(std::move(s));
   }
   if (out.empty())

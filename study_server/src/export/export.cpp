@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "percept/formats/csv.hpp"
+#include "percept/formats/version.hpp"
 #include "percept/server/store.hpp"
 
 namespace percept::server {
@@ -58,7 +59,7 @@ nlohmann::json participant_json(const Participant& p, const std::vector<StoredTr
       for (auto it = t.answer.begin(); it != t.answer.end(); ++it) target[it.key()] = it.value();
     }
   }
-  return {{"format", "percept-responses/1"},
+  return {{"format", std::string(formats::responses_format)},
           {"study_id", p.study_id},
           {"participant", participant_label(p.id)},
           {"status", p.status},

@@ -6,6 +6,7 @@
 
 #include "percept/core/config.hpp"
 #include "percept/core/errors.hpp"
+#include "percept/formats/manifest.hpp"
 
 namespace percept::server {
 namespace fs = std::filesystem;
@@ -51,46 +52,25 @@ std::vector<std::string> read_strings(config::Node parent, std::string_view key)
   return out;
 }
 
+// The manifest as formats reads it, and what serving needs: a study id, the files of each kind,
+// every file present, unique ids.
 void read_manifest(Study& study, const fs::path& file) {
-  auto doc = config::Document::load_file(file);
-  auto root = doc.root();
-  if (root.string("format") != "percept-manifest/1")
-    root.fail_at("format", "expected \"percept-manifest/1\"");
-  root.string("study_id");
-  root.string("config_hash", "");
-  root.string("percept_version", "");
-  for (auto item : root.array("items")) {
-    Stimulus s;
-    s.id = item.string("id");
-    s.label = item.string("label", s.id);
-    s.group = item.string("group", "");
-    s.kind = item.one_of("kind", {"still", "video", "pair"});
-    if (auto attrs = item.optional("attributes")) {
-      s.attributes = attrs->json();  // free-form: readers ignore what they do not know
-    }
-    auto files = item.object("files");
-    for (auto it = files.json().begin(); it != files.json().end(); ++it) {
-      auto f = files.object(it.key());
-      StimulusFile sf;
-      sf.path = f.string("path");
-      sf.sha256 = f.string("sha256", "");
-      f.integer("count", 0);
-      f.string("pattern", "");
-      f.finish();
-      const fs::path p = fs::path(sf.path);
-      if (p.is_absolute() || sf.path.find("..") != std::string::npos)
-        f.fail_at("path", "must be a relative path inside the study folder");
-      if (!fs::exists(study.dir / p)) f.fail_at("path", "file not found: " + sf.path);
-      s.files[it.key()] = sf;
-    }
-    files.finish();
+  const auto manifest = formats::read_manifest(file);
+  if (!manifest.source->json().contains("study_id"))
+    formats::fail(manifest, "/study_id", "missing required key \"study_id\"");
+  for (std::size_t i = 0; i < manifest.items.size(); ++i) {
+    const Stimulus& s = manifest.items[i];
+    const std::string at = "/items/" + std::to_string(i);
+    for (const auto& [role, f] : s.files)
+      if (!fs::exists(study.dir / f.path))
+        formats::fail(manifest, at + "/files/" + role + "/path", "file not found: " + f.path);
     const char* needed = s.kind == "still" ? "image" : s.kind == "video" ? "mp4" : "pair";
     if (!s.files.count(needed) && !(s.kind == "video" && s.files.count("webm")))
-      item.fail_at("files", std::string("a ") + s.kind + " needs a '" + needed + "' file");
-    item.finish();
-    if (!study.stimuli.emplace(s.id, s).second) item.fail_at("id", "duplicate item id");
+      formats::fail(manifest, at + "/files",
+                    std::string("a ") + s.kind + " needs a '" + needed + "' file");
+    if (!study.stimuli.emplace(s.id, s).second)
+      formats::fail(manifest, at + "/id", "duplicate item id");
   }
-  root.finish();
 }
 
 Question read_question(config::Node q, const std::vector<std::string>& languages) {

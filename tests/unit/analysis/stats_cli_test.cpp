@@ -53,6 +53,20 @@ TEST_F(StatsCli, KendallWKeysAndValues) {
   EXPECT_NEAR(u["W"].get<double>(), 12 * 55.5 / (16 * 60), 1e-15);
 }
 
+// The ranking CSV is RFC 4180 (docs/formats.md "CSV"): an item name may hold a comma or a line
+// break inside quotes, the file may start with a byte-order mark and end lines with CRLF. A
+// line-by-line splitter reads the header below as one item and fails.
+TEST_F(StatsCli, RankingCsvIsRfc4180) {
+  const auto plain = run_json({"stats", "kendall-w", file("r.csv", ranks)});
+  const auto quoted = run_json({"stats", "kendall-w",
+                                file("q.csv",
+                                     "\xEF\xBB\xBF\"item\none\",\"b, "
+                                     "big\",c,d\r\n1,2,3,4\r\n1,3,2,4\r\n2,1,3,3\r\n1,2,4,3\r\n")});
+  EXPECT_EQ(quoted["W"], plain["W"]);
+  EXPECT_EQ(quoted["m"], 4);
+  EXPECT_EQ(quoted["n"], 4);
+}
+
 TEST_F(StatsCli, ThurstoneThesisAndCaseV) {
   const auto t = run_json({"stats", "thurstone", file("r.csv", ranks), "--method", "thesis"});
   ASSERT_EQ(t["items"].size(), 4u);

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "percept/formats/manifest.hpp"
+
 namespace percept::server {
 
 // Text in several languages: language code → text.
@@ -19,16 +21,9 @@ using LocalText = std::map<std::string, std::string>;
 enum class TaskType { column_ranking, row_ranking, criteria_form, questionnaire };
 std::string to_string(TaskType type);
 
-struct StimulusFile {
-  std::string path;  // relative to the study folder
-  std::string sha256;
-};
-
-struct Stimulus {
-  std::string id, label, group, kind;  // kind: still, video, pair
-  nlohmann::json attributes = nlohmann::json::object();
-  std::map<std::string, StimulusFile> files;  // role → file
-};
+// A stimulus is a manifest item as formats reads it (docs/formats.md).
+using StimulusFile = formats::ManifestFile;
+using Stimulus = formats::ManifestItem;
 
 struct Question {
   std::string id;
