@@ -3,7 +3,7 @@
 add_library(percept_render
   cli/register.cpp cli/render_verb.cpp cli/fractalize_verb.cpp)
 target_include_directories(percept_render PUBLIC include PRIVATE .)
-target_link_libraries(percept_render PUBLIC percept_core PRIVATE percept_warnings)
+target_link_libraries(percept_render PUBLIC percept_core percept_formats PRIVATE percept_warnings)
 add_subdirectory(patterns)
 add_subdirectory(gl)
 add_subdirectory(shaders)

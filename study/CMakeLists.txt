@@ -14,5 +14,5 @@ add_library(percept_study
 # The renderer's output helpers (video encoding, file entries) for external methods' frames.
 target_include_directories(percept_study PUBLIC include PRIVATE src ${PROJECT_SOURCE_DIR}/renderer)
 target_link_libraries(percept_study
-  PUBLIC percept_core percept_render nlohmann_json::nlohmann_json
+  PUBLIC percept_core percept_formats percept_render nlohmann_json::nlohmann_json
   PRIVATE percept_metrics percept_server percept_warnings)

@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "percept/core/errors.hpp"
+#include "percept/core/sha256.hpp"
 
 namespace percept::formats {
 
@@ -71,15 +72,25 @@ void fail(const Manifest& manifest, const std::string& pointer, std::string_view
   config::Node(*manifest.source, &json[parent], parent).fail_at(at.back(), message);
 }
 
+ManifestFile hashed_file(const fs::path& root, const fs::path& file) {
+  return {fs::relative(file, root).generic_string(), sha256_file(file), std::nullopt, ""};
+}
+
+ManifestItem parse_manifest_item(const nlohmann::json& item, const std::string& name) {
+  return read_item(config::Document::parse(item.dump(), name).root());
+}
+
+nlohmann::json to_json(const ManifestFile& f) {
+  nlohmann::json entry = {{"path", f.path}};
+  if (!f.sha256.empty()) entry["sha256"] = f.sha256;
+  if (f.count) entry["count"] = *f.count;
+  if (!f.pattern.empty()) entry["pattern"] = f.pattern;
+  return entry;
+}
+
 nlohmann::json to_json(const ManifestItem& item) {
   nlohmann::json files = nlohmann::json::object();
-  for (const auto& [role, f] : item.files) {
-    nlohmann::json entry = {{"path", f.path}};
-    if (!f.sha256.empty()) entry["sha256"] = f.sha256;
-    if (f.count) entry["count"] = *f.count;
-    if (!f.pattern.empty()) entry["pattern"] = f.pattern;
-    files[role] = entry;
-  }
+  for (const auto& [role, f] : item.files) files[role] = to_json(f);
   return {{"id", item.id},     {"label", item.label},           {"group", item.group},
           {"kind", item.kind}, {"attributes", item.attributes}, {"files", files}};
 }

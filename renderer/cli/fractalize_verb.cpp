@@ -8,11 +8,11 @@
 #include "percept/core/json_output.hpp"
 #include "percept/core/log.hpp"
 #include "percept/core/progress.hpp"
+#include "percept/core/sha256.hpp"
 #include "percept/render/patterns/contact_sheet.hpp"
 #include "percept/render/patterns/fractalize.hpp"
 #include "percept/render/patterns/gallery.hpp"
 #include "percept/render/patterns/image_io.hpp"
-#include "percept/core/sha256.hpp"
 #include "percept/render/patterns/study.hpp"
 #include "percept/render/patterns/tileability.hpp"
 #include "verbs.hpp"
@@ -175,7 +175,7 @@ void run_study(const StudyArgs& a) {
   json result = {{"manifest", r.manifest.string()},
                  {"study_id", config.study_id},
                  {"config_hash", config.config_hash},
-                 {"items", r.manifest_json["items"].size()},
+                 {"items", r.manifest_contents.items.size()},
                  {"built", r.built},
                  {"skipped", r.skipped},
                  {"seconds", seconds}};

@@ -9,7 +9,7 @@
 #include "output/manifest.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/core/progress.hpp"
-#include "percept/core/version.hpp"
+#include "percept/formats/version.hpp"
 #include "percept/render/frame_renderer.hpp"
 #include "percept/render/image.hpp"
 
@@ -264,16 +264,15 @@ ExportResult export_scene(const Scene& scene, const fs::path& dir, const ExportO
                                     {"shape", {scene.height, scene.width, c.names.size()}}};
   }
   result.frames = scene.frame_count();
-  write_manifest(result.manifest,
-                 {{"format", kSceneExportFormat},
-                  {"scene", scene.name},
-                  {"width", scene.width},
-                  {"height", scene.height},
-                  {"fps", scene.fps},
-                  {"frame_count", scene.frame_count()},
-                  {"percept_version", std::string(version()) + " (git " + git_hash() + ")"},
-                  {"files", files},
-                  {"buffers", buffer_entries}});
+  write_manifest(result.manifest, {{"format", kSceneExportFormat},
+                                   {"scene", scene.name},
+                                   {"width", scene.width},
+                                   {"height", scene.height},
+                                   {"fps", scene.fps},
+                                   {"frame_count", scene.frame_count()},
+                                   {"percept_version", formats::version_stamp()},
+                                   {"files", files},
+                                   {"buffers", buffer_entries}});
   for (const auto& entry : fs::recursive_directory_iterator(dir))
     if (entry.is_regular_file()) result.bytes += entry.file_size();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

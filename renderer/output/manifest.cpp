@@ -2,47 +2,44 @@
 
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 
-#include "percept/core/sha256.hpp"
 #include "percept/core/errors.hpp"
+#include "percept/core/sha256.hpp"
+#include "percept/formats/manifest.hpp"
 
 namespace percept::render {
 
 namespace fs = std::filesystem;
 
 nlohmann::json file_entry(const fs::path& root, const fs::path& file) {
-  return {{"path", fs::relative(file, root).generic_string()}, {"sha256", sha256_file(file)}};
+  return formats::to_json(formats::hashed_file(root, file));
 }
 
 bool manifest_up_to_date(const fs::path& manifest, const std::string& config_hash) {
-  std::ifstream in(manifest);
-  if (!in) return false;
-  const auto value = nlohmann::json::parse(in, nullptr, false);
-  if (value.is_discarded() || !value.is_object() || value.value("config_hash", "") != config_hash)
-    return false;
+  formats::Manifest m;
+  try {
+    m = formats::read_manifest(manifest);
+  } catch (const std::exception&) {
+    return false;  // absent or unreadable: render again
+  }
+  if (m.config_hash != config_hash) return false;
   const fs::path root = manifest.parent_path();
-  if (!value.contains("items") || !value["items"].is_array()) return false;
-  for (const auto& item : value["items"]) {
-    if (!item.contains("files") || !item["files"].is_object()) return false;
-    for (const auto& [role, file] : item["files"].items()) {
-      if (!file.contains("path") || !file["path"].is_string()) return false;
-      const fs::path path = root / file["path"].get<std::string>();
-      if (file.contains("sha256")) {
-        if (!fs::is_regular_file(path) || sha256_file(path) != file["sha256"].get<std::string>())
-          return false;
-      } else if (file.contains("pattern") && file.contains("count")) {
-        const auto pattern = file["pattern"].get<std::string>();
-        const int count = file["count"].get<int>();
-        for (int i = 0; i < count; ++i) {
+  for (const auto& item : m.items)
+    for (const auto& [role, file] : item.files) {
+      const fs::path path = root / file.path;
+      if (!file.sha256.empty()) {
+        if (!fs::is_regular_file(path) || sha256_file(path) != file.sha256) return false;
+      } else if (file.count && !file.pattern.empty()) {
+        for (int i = 0; i < *file.count; ++i) {
           char name[256];
-          std::snprintf(name, sizeof name, pattern.c_str(), i);
+          std::snprintf(name, sizeof name, file.pattern.c_str(), i);
           if (!fs::is_regular_file(path / name)) return false;
         }
       } else if (!fs::exists(path)) {
         return false;
       }
     }
-  }
   return true;
 }
 

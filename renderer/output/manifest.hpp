@@ -15,7 +15,9 @@ nlohmann::json file_entry(const std::filesystem::path& root, const std::filesyst
 // SHA-256 (frame folders: every frame file present).
 bool manifest_up_to_date(const std::filesystem::path& manifest, const std::string& config_hash);
 
-// Writes through a temporary file and a rename, so a reader never sees half a manifest.
+// Writes a JSON document (the scene export's manifest; stimulus manifests go through
+// formats::write_manifest) through a temporary file and a rename, so a reader never sees half of
+// it.
 void write_manifest(const std::filesystem::path& manifest, const nlohmann::json& value);
 
 }  // namespace percept::render

@@ -14,6 +14,8 @@
 #include "percept/core/errors.hpp"
 #include "percept/core/sha256.hpp"
 #include "percept/core/version.hpp"
+#include "percept/formats/manifest.hpp"
+#include "percept/formats/version.hpp"
 #include "percept/render/patterns/contact_sheet.hpp"
 #include "percept/render/patterns/image_io.hpp"
 #include "percept/render/patterns/random.hpp"
@@ -24,10 +26,6 @@ using nlohmann::json;
 
 std::uint64_t set_seed(std::uint64_t seed, int variant) {
   return hash_combine({seed, static_cast<std::uint64_t>(variant), 0x5345'54ull});
-}
-
-std::string percept_version_string() {
-  return std::string(percept::version()) + " (git " + percept::git_hash() + ")";
 }
 
 StudyConfig load_study_config(const fs::path& file) {
@@ -208,38 +206,28 @@ std::vector<Item> plan(const StudyConfig& c) {
   return items;
 }
 
-json file_entry(const fs::path& out, const std::string& relative) {
-  return {{"path", relative}, {"sha256", sha256_file(out / relative)}};
-}
-
 // The previous build of this item is current when its inputs hash matches and every file is
 // there with the hash the manifest recorded.
-bool is_current(const json& old_item, const Item& it, const fs::path& out) {
-  if (!old_item.is_object()) return false;
-  const json* attributes = old_item.contains("attributes") ? &old_item["attributes"] : nullptr;
-  if (!attributes || attributes->value("inputs_sha256", "") != it.inputs_hash) return false;
-  if (!old_item.contains("files") || !old_item["files"].is_object()) return false;
+bool is_current(const formats::ManifestItem* old_item, const Item& it, const fs::path& out) {
+  if (!old_item || old_item->attributes.value("inputs_sha256", "") != it.inputs_hash) return false;
   for (const char* role : {"original", "distorted", "pair"}) {
-    if (!old_item["files"].contains(role)) return false;
-    const json& f = old_item["files"][role];
-    const fs::path path = out / f.value("path", "");
-    if (!fs::is_regular_file(path) || sha256_file(path) != f.value("sha256", "")) return false;
+    const auto f = old_item->files.find(role);
+    if (f == old_item->files.end()) return false;
+    const fs::path path = out / f->second.path;
+    if (!fs::is_regular_file(path) || sha256_file(path) != f->second.sha256) return false;
   }
   return true;
 }
 
-json read_previous_manifest(const fs::path& file) {
-  if (!fs::exists(file)) return json::object();
+std::map<std::string, formats::ManifestItem> read_previous_manifest(const fs::path& file) {
+  std::map<std::string, formats::ManifestItem> by_id;
+  if (!fs::exists(file)) return by_id;
   try {
-    std::ifstream in(file);
-    json m = json::parse(in);
-    if (m.value("format", "") != "percept-manifest/1") return json::object();
-    json by_id = json::object();
-    for (const json& item : m.at("items")) by_id[item.at("id").get<std::string>()] = item;
-    return by_id;
+    for (auto& item : formats::read_manifest(file).items) by_id[item.id] = std::move(item);
   } catch (const std::exception&) {
-    return json::object();  // unreadable: rebuild everything
+    by_id.clear();  // unreadable: rebuild everything
   }
+  return by_id;
 }
 
 }  // namespace
@@ -248,11 +236,12 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
   const fs::path out = options.out;
   fs::create_directories(out);
   const fs::path manifest_path = out / "manifest.json";
-  const json previous = options.force ? json::object() : read_previous_manifest(manifest_path);
+  const auto previous = options.force ? std::map<std::string, formats::ManifestItem>()
+                                      : read_previous_manifest(manifest_path);
   StudyBuildResult result;
   const std::vector<Item> plan_items = plan(c);
   const std::size_t n = plan_items.size();
-  std::vector<json> built_items(n);
+  std::vector<formats::ManifestItem> built_items(n);
   std::vector<char> rebuilt(n, 0);
   std::vector<std::pair<Image, Image>> images(n);  // (original, fractalized) for the sheet
   // Items are independent: build them on a few threads (the outputs do not depend on it).
@@ -261,12 +250,11 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
     const std::string stem = it.set + "/" + (it.gallery ? it.group : slug(it.group));
     const std::string original = stem + ".png", distorted = stem + "_fractalized.png",
                       pair = stem + "_pair.png";
-    json item = {{"id", it.id}, {"label", it.label}, {"group", it.group}, {"kind", "pair"}};
-    item["attributes"] = it.attributes;
-    item["attributes"]["inputs_sha256"] = it.inputs_hash;
-    const json old = previous.contains(it.id) ? previous[it.id] : json();
-    if (is_current(old, it, out)) {
-      item["files"] = old["files"];
+    formats::ManifestItem item{it.id, it.label, it.group, "pair", it.attributes, {}};
+    item.attributes["inputs_sha256"] = it.inputs_hash;
+    const auto old = previous.find(it.id);
+    if (is_current(old == previous.end() ? nullptr : &old->second, it, out)) {
+      item.files = old->second.files;
     } else {
       Image texture = it.gallery ? make_medium(it.request) : read_gray(it.user.file);
       texture = quantized(texture, c.bits);  // fractalize what the participant will see
@@ -279,9 +267,9 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
       write_gray_png(out / distorted, fractal, c.bits);
       write_gray_png(out / pair, side_by_side(texture, fractal, c.pair_gap, c.pair_background),
                      c.bits);
-      item["files"] = {{"original", file_entry(out, original)},
-                       {"distorted", file_entry(out, distorted)},
-                       {"pair", file_entry(out, pair)}};
+      item.files = {{"original", formats::hashed_file(out, out / original)},
+                    {"distorted", formats::hashed_file(out, out / distorted)},
+                    {"pair", formats::hashed_file(out, out / pair)}};
       rebuilt[i] = 1;
       if (options.contact_sheet) images[i] = {std::move(texture), std::move(fractal)};
     }
@@ -310,7 +298,8 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
   worker();
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
-  json items = json::array();
+  result.manifest_contents = {c.study_id, c.config_hash, formats::version_stamp(), {}, {}};
+  auto& items = result.manifest_contents.items;
   for (std::size_t i = 0; i < n; ++i) {
     items.push_back(built_items[i]);
     if (rebuilt[i])
@@ -318,18 +307,13 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
     else
       ++result.skipped;
   }
-  result.manifest_json = {{"format", "percept-manifest/1"},
-                          {"study_id", c.study_id},
-                          {"config_hash", c.config_hash},
-                          {"percept_version", percept_version_string()},
-                          {"items", items}};
   if (options.contact_sheet && (result.built > 0 || !fs::exists(out / "contact_sheet.png"))) {
     // One row of originals and one of fractalized textures per set, as in thesis Fig. 10.2.
     for (std::size_t i = 0; i < n; ++i) {
-      const json& files = items[i]["files"];
+      const auto& files = items[i].files;
       if (images[i].first.empty())
-        images[i] = {read_gray(out / files["original"]["path"].get<std::string>()),
-                     read_gray(out / files["distorted"]["path"].get<std::string>())};
+        images[i] = {read_gray(out / files.at("original").path),
+                     read_gray(out / files.at("distorted").path)};
     }
     std::vector<std::vector<const Image*>> rows;
     for (const StudySet& set : c.sets) {
@@ -344,21 +328,7 @@ StudyBuildResult build_study(const StudyConfig& c, const StudyBuildOptions& opti
     }
     write_gray_png(out / "contact_sheet.png", contact_sheet(rows, std::min(c.size, 256), 8), 8);
   }
-  // Written only when its bytes change: an unchanged rebuild leaves the file (inode, mtime) alone,
-  // so that whatever watches it does not rebuild.
-  const std::string text = result.manifest_json.dump(2) + "\n";
-  std::string before;
-  if (std::ifstream current{manifest_path, std::ios::binary})
-    before.assign(std::istreambuf_iterator<char>(current), {});
-  if (before != text) {
-    const fs::path temporary = out / "manifest.json.tmp";
-    {
-      std::ofstream file(temporary, std::ios::binary);
-      file << text;
-      if (!file) throw RuntimeError("cannot write '" + temporary.string() + "'");
-    }
-    fs::rename(temporary, manifest_path);
-  }
+  formats::write_manifest(manifest_path, result.manifest_contents, 2);
   result.manifest = manifest_path;
   return result;
 }

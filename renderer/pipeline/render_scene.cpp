@@ -11,6 +11,8 @@
 #include "percept/core/progress.hpp"
 #include "percept/core/sha256.hpp"
 #include "percept/core/version.hpp"
+#include "percept/formats/manifest.hpp"
+#include "percept/formats/version.hpp"
 #include "percept/render/frame_renderer.hpp"
 #include "percept/render/render.hpp"
 
@@ -176,19 +178,17 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options) {
     return result;
   }
 
-  nlohmann::json items = nlohmann::json::array();
+  formats::Manifest manifest{scene.study_id, result.config_hash, formats::version_stamp(), {}, {}};
   for (std::size_t m = 0; m < renderer.method_count(); ++m) {
     const auto method = renderer.method_name(m);
-    nlohmann::json item = {{"id", scene.name + "-" + method},
-                           {"label", method_label(method)},
-                           {"group", method},
-                           {"kind", still ? "still" : "video"}};
+    formats::ManifestItem item{
+        scene.name + "-" + method, method_label(method), method, still ? "still" : "video", {}, {}};
     nlohmann::json attributes = {{"scene", scene.name},           {"method", method},
                                  {"width", scene.width},          {"height", scene.height},
                                  {"frames", scene.frame_count()}, {"loop", scene.loop}};
-    nlohmann::json files;
+    auto& files = item.files;
     if (still) {
-      files["image"] = file_entry(out, scene_dir / (method + ".png"));
+      files["image"] = formats::hashed_file(out, scene_dir / (method + ".png"));
     } else {
       attributes["fps"] = scene.fps;
       const fs::path dir = scene_dir / method;
@@ -198,42 +198,34 @@ RenderResult render_scene(const Scene& scene, const RenderOptions& options) {
       if (video.mp4) {
         log::info("encoding " + base + ".mp4");
         encode_video(VideoKind::mp4, pattern, scene.fps, video, dir / (base + ".mp4"));
-        files["mp4"] = file_entry(out, dir / (base + ".mp4"));
+        files["mp4"] = formats::hashed_file(out, dir / (base + ".mp4"));
       }
       if (video.webm) {
         log::info("encoding " + base + ".webm");
         encode_video(VideoKind::webm, pattern, scene.fps, video, dir / (base + ".webm"));
-        files["webm"] = file_entry(out, dir / (base + ".webm"));
+        files["webm"] = formats::hashed_file(out, dir / (base + ".webm"));
       }
       if (video.lossless) {
         log::info("encoding " + base + "_lossless.mkv");
         encode_video(VideoKind::lossless, pattern, scene.fps, video,
                      dir / (base + "_lossless.mkv"));
-        files["lossless"] = file_entry(out, dir / (base + "_lossless.mkv"));
+        files["lossless"] = formats::hashed_file(out, dir / (base + "_lossless.mkv"));
       }
       fs::copy_file(dir / "frames" / frame_name(0, "png"), dir / "poster.png",
                     fs::copy_options::overwrite_existing);
-      files["poster"] = file_entry(out, dir / "poster.png");
-      files["frames"] = {{"path", fs::relative(dir / "frames", out).generic_string() + "/"},
-                         {"count", scene.frame_count()},
-                         {"pattern", "frame_%04d.png"}};
+      files["poster"] = formats::hashed_file(out, dir / "poster.png");
+      files["frames"] = {fs::relative(dir / "frames", out).generic_string() + "/", "",
+                         scene.frame_count(), "frame_%04d.png"};
     }
     if (!scene.output.exr_buffers.empty())
       attributes["buffers"] = {
           {"path", fs::relative(scene_dir / "buffers", out).generic_string() + "/"},
           {"names", scene.output.exr_buffers},
           {"pattern", "frame_%04d.exr"}};
-    item["attributes"] = attributes;
-    item["files"] = files;
-    items.push_back(item);
+    item.attributes = attributes;
+    manifest.items.push_back(std::move(item));
   }
-  nlohmann::json manifest = {
-      {"format", "percept-manifest/1"},
-      {"study_id", scene.study_id},
-      {"config_hash", result.config_hash},
-      {"percept_version", std::string(version()) + " (git " + git_hash() + ")"},
-      {"items", items}};
-  write_manifest(result.manifest, manifest);
+  formats::write_manifest(result.manifest, manifest, 2);
   const auto done = std::chrono::steady_clock::now();
   result.seconds = std::chrono::duration<double>(done - start).count();
   result.encode_seconds = std::chrono::duration<double>(done - rendered).count();

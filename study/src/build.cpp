@@ -13,6 +13,8 @@
 #include "percept/core/progress.hpp"
 #include "percept/core/sha256.hpp"
 #include "percept/core/version.hpp"
+#include "percept/formats/manifest.hpp"
+#include "percept/formats/version.hpp"
 #include "percept/metrics/batch.hpp"
 #include "percept/render/patterns/study.hpp"
 #include "percept/render/render.hpp"
@@ -32,12 +34,6 @@ double since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-json read_json(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw RuntimeError("cannot read " + file.string());
-  return json::parse(in);
-}
-
 void write_text(const fs::path& file, const std::string& text) {
   const fs::path tmp = file.string() + ".tmp";
   {
@@ -53,13 +49,6 @@ std::uintmax_t folder_bytes(const fs::path& dir) {
   for (const auto& entry : fs::recursive_directory_iterator(dir))
     if (entry.is_regular_file()) total += entry.file_size();
   return total;
-}
-
-// Paths of a scene's manifest are relative to its own folder; the study's to the study's.
-void prefix_paths(json& files, const std::string& prefix) {
-  for (auto& [role, file] : files.items())
-    if (file.is_object() && file.contains("path"))
-      file["path"] = prefix + file["path"].get<std::string>();
 }
 
 void build_rendered(const StudyConfig& config, const BuildOptions& options, BuildResult& result,
@@ -129,18 +118,18 @@ void build_rendered(const StudyConfig& config, const BuildOptions& options, Buil
     result.render_seconds += r.render_seconds;
     result.encode_seconds += r.encode_seconds;
     hash_input += "\n" + scene.name + " " + r.config_hash;
-    json manifest = read_json(r.manifest);
+    // Paths of a scene's manifest are relative to its own folder; the study's to the study's.
     const std::string prefix = "scenes/" + scene.name + "/";
-    for (auto item : manifest.at("items")) {
+    for (auto item : formats::read_manifest(r.manifest).items) {
       if (examples.count(scene.name)) {  // shown with a task, never ranked
-        item["id"] = item["label"] = scene.name;
-        item["group"] = "example";
+        item.id = item.label = scene.name;
+        item.group = "example";
       }
-      prefix_paths(item["files"], prefix);
-      if (item["attributes"].contains("buffers"))
-        item["attributes"]["buffers"]["path"] =
-            prefix + item["attributes"]["buffers"]["path"].get<std::string>();
-      items.push_back(item);
+      for (auto& [role, file] : item.files) file.path = prefix + file.path;
+      if (item.attributes.contains("buffers"))
+        item.attributes["buffers"]["path"] =
+            prefix + item.attributes["buffers"]["path"].get<std::string>();
+      items.push_back(formats::to_json(item));
     }
   }
   std::set<std::string> imported, motion_scenes;
@@ -236,7 +225,7 @@ void build_fractalization(const StudyConfig& config, const BuildOptions& options
   result.render_seconds += since(start);
   result.built = built.built;
   result.skipped = built.skipped;
-  items = built.manifest_json.at("items");
+  for (const auto& item : built.manifest_contents.items) items.push_back(formats::to_json(item));
   hash_input += "\nstimuli " + stimuli.config_hash + " size " + std::to_string(stimuli.size);
 
   update_metrics(config, options, items, built.manifest, result);
@@ -323,12 +312,11 @@ BuildResult build(const StudyConfig& config, const BuildOptions& options) {
 
   // The study's manifest replaces the fractalization's own (same items, the study's hash).
   result.manifest = options.out / "manifest.json";
-  const json manifest = {{"format", "percept-manifest/1"},
-                         {"study_id", config.study_id},
-                         {"config_hash", result.config_hash},
-                         {"percept_version", std::string(version()) + " (git " + git_hash() + ")"},
-                         {"items", items}};
-  write_text(result.manifest, manifest.dump(1) + "\n");
+  formats::Manifest manifest{config.study_id, result.config_hash, formats::version_stamp(), {}, {}};
+  for (std::size_t i = 0; i < items.size(); ++i)
+    manifest.items.push_back(
+        formats::parse_manifest_item(items[i], "item " + std::to_string(i + 1) + " of the study"));
+  formats::write_manifest(result.manifest, manifest, 1);
   // External pairs' metrics are read from the study's manifest, as `percept metric batch` does.
   if (config.kind == StudyKind::items)
     update_metrics(config, options, items, result.manifest, result);

@@ -46,6 +46,14 @@ Manifest read_manifest(const std::filesystem::path& file);
 [[noreturn]] void fail(const Manifest& manifest, const std::string& pointer,
                        std::string_view message);
 
+// {path relative to root, SHA-256 of the file}: how writers record a file.
+ManifestFile hashed_file(const std::filesystem::path& root, const std::filesystem::path& file);
+
+// An item that a writer assembled as JSON, read by the same rules as read_manifest; `name` names
+// it in errors.
+ManifestItem parse_manifest_item(const nlohmann::json& item, const std::string& name);
+
+nlohmann::json to_json(const ManifestFile& file);
 nlohmann::json to_json(const ManifestItem& item);
 nlohmann::json to_json(const Manifest& manifest);
 

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "percept/formats/manifest.hpp"
 #include "percept/render/patterns/fractalize.hpp"
 #include "percept/render/patterns/gallery.hpp"
 
@@ -67,12 +68,9 @@ struct StudyBuildResult {
   int built = 0;
   int skipped = 0;
   std::filesystem::path manifest;
-  nlohmann::json manifest_json;
+  formats::Manifest manifest_contents;  // what `manifest` holds
 };
 
 StudyBuildResult build_study(const StudyConfig& config, const StudyBuildOptions& options);
-
-// The manifest version string: "0.1.0 (git abc123)".
-std::string percept_version_string();
 
 }  // namespace percept::render::patterns
