@@ -4,6 +4,7 @@
 add_library(percept_formats
   src/csv.cpp
   src/manifest.cpp
+  src/method_labels.cpp
   src/version.cpp)
 target_include_directories(percept_formats PUBLIC include)
 target_link_libraries(percept_formats

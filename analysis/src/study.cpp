@@ -17,6 +17,7 @@
 #include "percept/analysis/ranking.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/formats/csv.hpp"
+#include "percept/formats/method_labels.hpp"
 
 namespace percept::analysis {
 namespace {
@@ -362,15 +363,7 @@ std::string display_label(const ManifestItem& item) {
   if (!mechanical.empty())
     mechanical[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(mechanical[0])));
   if (item.label != mechanical) return item.label;
-  static const std::map<std::string, std::string> thesis_names = {
-      {"shower_door", "Shower Door"},
-      {"texture_mapping", "Texture Mapping"},
-      {"dynamic_2d", "Dynamic 2D Patterns"},
-      {"advection", "Advection"},
-      {"solid_texture", "Dynamic Solid Textures"},
-      {"npr_gabor", "NPR Gabor"}};
-  const auto it = thesis_names.find(item.group);
-  return it != thesis_names.end() ? it->second : item.label;
+  return std::string(formats::method_label(item.group).value_or(item.label));
 }
 
 namespace {

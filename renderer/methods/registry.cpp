@@ -1,6 +1,7 @@
 #include "methods/registry.hpp"
 
 #include "percept/core/errors.hpp"
+#include "percept/formats/method_labels.hpp"
 
 namespace percept::render {
 
@@ -15,21 +16,18 @@ std::unique_ptr<Method> make_advection_method(config::Node& params, const Scene&
 const std::vector<MethodInfo>& methods() {
   // One line per method; the stylization methods of issue #6 go here.
   static const std::vector<MethodInfo> table = {
-      {"plain", "Plain", "Gouraud-shaded base colours (Lambert + ambient), the baseline",
-       make_plain_method},
-      {"shower_door", "Shower Door", "the 2D pattern fixed in screen space, masked by the objects",
+      {"plain", "Gouraud-shaded base colours (Lambert + ambient), the baseline", make_plain_method},
+      {"shower_door", "the 2D pattern fixed in screen space, masked by the objects",
        make_shower_door_method},
-      {"texture_mapping", "Texture Mapping", "the 2D pattern through the mesh uvs, mipmapped",
+      {"texture_mapping", "the 2D pattern through the mesh uvs, mipmapped",
        make_texture_mapping_method},
-      {"solid_texture", "Dynamic Solid Textures",
-       "dynamic solid textures: four object-space octaves cycling with depth",
+      {"solid_texture", "dynamic solid textures: four object-space octaves cycling with depth",
        make_solid_texture_method},
-      {"dynamic_2d", "Dynamic 2D Patterns",
-       "the 2D pattern moved by each object's least-squares screen similarity",
+      {"dynamic_2d", "the 2D pattern moved by each object's least-squares screen similarity",
        make_dynamic_2d_method},
-      {"npr_gabor", "NPR Gabor",
-       "NPR Gabor noise: screen-space kernels at surface points, splatted", make_npr_gabor_method},
-      {"advection", "Advection", "bidirectional texture advection along the exact motion vectors",
+      {"npr_gabor", "NPR Gabor noise: screen-space kernels at surface points, splatted",
+       make_npr_gabor_method},
+      {"advection", "bidirectional texture advection along the exact motion vectors",
        make_advection_method},
   };
   return table;
@@ -52,8 +50,7 @@ std::string known() {
 }  // namespace
 
 std::string method_label(const std::string& name) {
-  const auto* info = find(name);
-  return info ? info->label : name;
+  return std::string(formats::method_label(name).value_or(name));
 }
 
 void validate_method(const std::string& name, config::Node& node, const Scene& scene) {

@@ -15,7 +15,6 @@ using MethodFactory = std::function<std::unique_ptr<Method>(config::Node& params
 
 struct MethodInfo {
   std::string name;
-  std::string label;  // what people read (manifest labels, reports): the thesis's name
   std::string description;
   MethodFactory create;
 };
