@@ -25,6 +25,7 @@ include(GNUInstallDirs)
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(formats)
 add_subdirectory(renderer)
 add_subdirectory(metrics)
 add_subdirectory(analysis)

@@ -37,7 +37,7 @@ add_library(percept_metrics
   cli/batch_command.cpp)
 target_include_directories(percept_metrics PUBLIC include)
 target_link_libraries(percept_metrics
-  PUBLIC percept_core
+  PUBLIC percept_core percept_formats
   PRIVATE percept_warnings PNG::PNG OpenEXR::OpenEXR Eigen3::Eigen Threads::Threads)
 
 # The modules, built beside the executables (build/release/cli; installed in libexec/percept).

@@ -175,7 +175,7 @@ void run_study(const StudyArgs& a) {
   json result = {{"manifest", r.manifest.string()},
                  {"study_id", config.study_id},
                  {"config_hash", config.config_hash},
-                 {"items", r.manifest_json["items"].size()},
+                 {"items", r.manifest_contents.items.size()},
                  {"built", r.built},
                  {"skipped", r.skipped},
                  {"seconds", seconds}};

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(formats)
 add_subdirectory(analysis)
 add_subdirectory(metrics)
 add_subdirectory(render)

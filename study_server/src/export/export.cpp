@@ -4,6 +4,8 @@
 #include <ctime>
 
 #include "../study/kinds/kind_support.hpp"
+#include "percept/formats/csv.hpp"
+#include "percept/formats/version.hpp"
 #include "percept/server/store.hpp"
 #include "percept/server/task_kind.hpp"
 
@@ -52,7 +54,7 @@ nlohmann::json participant_json(const Participant& p, const std::vector<StoredTr
       if (t.client.contains(key)) common[key] = t.client[key];
     kind_of(t).export_json(t, std::move(common), lists);
   }
-  return {{"format", "percept-responses/1"},
+  return {{"format", std::string(formats::responses_format)},
           {"study_id", p.study_id},
           {"participant", participant_label(p.id)},
           {"status", p.status},
@@ -70,6 +72,11 @@ nlohmann::json participant_json(const Participant& p, const std::vector<StoredTr
           {"forms", lists["forms"]},
           {"criteria", lists["criteria"]},
           {"questionnaire", lists["questionnaire"]}};
+}
+
+// A cell of the export: a person opens it in a spreadsheet, so formulas are defused.
+std::string csv_cell(const std::string& value) {
+  return formats::csv::cell(value, formats::csv::Guard::formula);
 }
 
 std::string number(double v) {
@@ -179,20 +186,6 @@ std::string appended_cells(const Participant& p, bool exclude, const StoredTrial
 }
 
 }  // namespace
-
-std::string csv_cell(const std::string& value) {
-  std::string v = value;
-  if (!v.empty() &&
-      (v[0] == '=' || v[0] == '+' || v[0] == '-' || v[0] == '@' || v[0] == '\t' || v[0] == '\r'))
-    v.insert(v.begin(), '\'');
-  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
-  std::string quoted = "\"";
-  for (char c : v) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + '"';
-}
 
 std::size_t export_responses(Store& db, ExportFormat format, std::ostream& out) {
   std::size_t count = 0;

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "percept/formats/manifest.hpp"
 #include "percept/server/task_kind.hpp"
 
 namespace percept::server {
@@ -19,16 +20,9 @@ namespace percept::server {
 // Text in several languages: language code → text.
 using LocalText = std::map<std::string, std::string>;
 
-struct StimulusFile {
-  std::string path;  // relative to the study folder
-  std::string sha256;
-};
-
-struct Stimulus {
-  std::string id, label, group, kind;  // kind: still, video, pair
-  nlohmann::json attributes = nlohmann::json::object();
-  std::map<std::string, StimulusFile> files;  // role → file
-};
+// A stimulus is a manifest item as formats reads it (docs/formats.md).
+using StimulusFile = formats::ManifestFile;
+using Stimulus = formats::ManifestItem;
 
 struct Question {
   std::string id;
