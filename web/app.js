@@ -43,7 +43,10 @@ const queue = {
       try { r = await api("POST", "/api/answer", q[0]); } catch (_) { r = { status: 0 }; }
       if (r.status === 200) {
         this.store(this.load().slice(1));
-        state = r.json.state;
+        // The reply says where the participant stands; the tasks are those already loaded.
+        state.answered = r.json.answered;
+        state.status = r.json.status;
+        if (r.json.completion) state.completion = r.json.completion;
         this.delay = 1000;
       } else if (r.status >= 400 && r.status < 500 && r.status !== 408 && r.status !== 429) {
         // Refused for good (e.g. this position already holds an answer): keep going.

@@ -195,6 +195,9 @@ int main(int argc, char** argv) {
         });
       for (auto& t : makers) t.join();
     }
+    // On stderr, so that a profiler can be attached to the server for the timed part only.
+    std::fprintf(stderr, "timing answers at %d connections (server pid %d)\n", c,
+                 static_cast<int>(server.pid()));
     const double server_cpu0 = server.cpu_seconds(), client_cpu0 = own_cpu_seconds();
     Result answers =
         run_level(port, c, seconds, max_answers, [&](Connection& conn, int j, std::size_t i) {

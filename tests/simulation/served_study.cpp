@@ -154,7 +154,7 @@ std::size_t one_observer(unsigned short port, const std::map<std::string, Observ
     if (reply["stored"] != "new")
       throw std::runtime_error("answer " + answer["trial_id"].get<std::string>() + " was " +
                                reply["stored"].dump());
-    state = reply["state"];
+    if (reply.contains("completion")) state["completion"] = reply["completion"];
     ++answers;
   }
   if (!state.contains("completion"))

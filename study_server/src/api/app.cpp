@@ -417,38 +417,49 @@ void App::post_answer(const std::shared_ptr<const http::Request>& request,
   const bool last = answer.position == static_cast<int>(order.size());
   // Answered from the commit's callback, on this connection's strand: no thread waits.
   const std::int64_t id = p.id;
-  StoredTrial stored = trial;
-  db_.submit_async(id, std::move(trial), last,
-                   [this, request, reply, p = std::move(p), stored = std::move(stored), last](
-                       SubmitOutcome outcome, std::exception_ptr error) {
-                     reply.later([=, this] {
-                       return finish(*request, answered(*request, p, stored, last, outcome, error));
-                     });
-                   });
+  db_.submit_async(
+      id, std::move(trial), last,
+      [this, request, reply, status = std::move(p.status), position = answer.position,
+       trial_id = answer.trial_id, last](SubmitOutcome outcome, std::exception_ptr error) {
+        reply.later([=, this] {
+          return finish(*request,
+                        answered(*request, status, position, trial_id, last, outcome, error));
+        });
+      });
 }
 
-http::Response App::answered(const http::Request& req, Participant p, const StoredTrial& trial,
-                             bool last, SubmitOutcome outcome, std::exception_ptr error) {
+// Only what the page needs after an answer (docs/formats.md): it has the tasks from the state
+// it loaded, so the whole state is not sent again (that was most of the server's CPU time).
+http::Response App::answered(const http::Request& req, std::string participant_status, int position,
+                             const std::string& trial_id, bool last, SubmitOutcome outcome,
+                             std::exception_ptr error) {
   try {
     if (error) std::rethrow_exception(error);
     if (outcome == SubmitOutcome::conflict)
       throw RequestError(409, "conflict",
-                         "position " + std::to_string(trial.position) +
+                         "position " + std::to_string(position) +
                              " already has another answer (or this trial id belongs to another)");
     if (outcome == SubmitOutcome::out_of_order)
-      throw RequestError(409, "out_of_order",
-                         "the tasks before position " + std::to_string(trial.position) +
-                             " must be answered first");
-    if (outcome == SubmitOutcome::stored) {  // the store checked: it was the next position
-      p.answered = trial.position;
-      if (last) p.status = "completed";
-    } else {
-      p = *db_.find_participant(crypto::sha256_hex(bearer(req)));
+      throw RequestError(
+          409, "out_of_order",
+          "the tasks before position " + std::to_string(position) + " must be answered first");
+    int answered_count = position;  // stored: the store checked it was the next position
+    if (outcome == SubmitOutcome::stored) {
+      if (last) participant_status = "completed";
+    } else {  // a duplicate: where the participant stands now
+      const Participant p = *db_.find_participant(crypto::sha256_hex(bearer(req)));
+      answered_count = p.answered;
+      participant_status = p.status;
     }
-    return http::json_response(req, status::ok,
-                               {{"stored", outcome == SubmitOutcome::stored ? "new" : "duplicate"},
-                                {"trial_id", trial.trial_id},
-                                {"state", state_json(p)}});
+    nlohmann::json body = {{"stored", outcome == SubmitOutcome::stored ? "new" : "duplicate"},
+                           {"trial_id", trial_id},
+                           {"answered", answered_count},
+                           {"status", participant_status}};
+    // The completion code only once the server holds every answer.
+    if (participant_status == "completed")
+      body["completion"] = {{"code", study_.completion_code},
+                            {"redirect", study_.completion_redirect}};
+    return http::json_response(req, status::ok, body);
   } catch (const RequestError& e) {
     return http::error_response(req, static_cast<status>(e.status), e.code, e.what());
   }

@@ -30,8 +30,9 @@ class App {
   http::Response create_session(const http::Request& req);
   http::Response get_state(const http::Request& req);
   void post_answer(const std::shared_ptr<const http::Request>& req, const http::Reply& reply);
-  http::Response answered(const http::Request& req, Participant p, const StoredTrial& trial,
-                          bool last, SubmitOutcome outcome, std::exception_ptr error);
+  http::Response answered(const http::Request& req, std::string participant_status, int position,
+                          const std::string& trial_id, bool last, SubmitOutcome outcome,
+                          std::exception_ptr error);
   http::Response admin_summary(const http::Request& req);
   http::Response admin_set_status(const http::Request& req, const std::string& path);
   http::Response admin_export(const http::Request& req, const std::string& format);

@@ -112,10 +112,14 @@ TEST_F(HttpTest, CompletionCodeOnlyAfterTheLastAnswer) {
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const Reply r = answer(s, valid_answer(tasks[i], "trial-done-" + std::to_string(i)));
     ASSERT_EQ(r.status, 200) << r.body;
-    const auto state = nlohmann::json::parse(r.body)["state"];
-    EXPECT_EQ(state.contains("completion"), i + 1 == tasks.size());
+    // Only where the participant stands, not the whole state again.
+    const auto reply = nlohmann::json::parse(r.body);
+    EXPECT_FALSE(reply.contains("state"));
+    EXPECT_EQ(reply["answered"], i + 1);
+    EXPECT_EQ(reply["status"], i + 1 == tasks.size() ? "completed" : "active");
+    EXPECT_EQ(reply.contains("completion"), i + 1 == tasks.size());
     if (i + 1 == tasks.size()) {
-      EXPECT_EQ(state["completion"]["code"], "C0DE-10");
+      EXPECT_EQ(reply["completion"]["code"], "C0DE-10");
     }
   }
   const Reply late = answer(s, valid_answer(tasks[0], "trial-late-01"));

@@ -90,6 +90,7 @@ class ServerProcess {
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
   bool alive() const { return pid_ > 0 && ::kill(pid_, 0) == 0; }
+  pid_t pid() const { return pid_; }
   // User + system CPU time the server has used (from /proc).
   double cpu_seconds() const {
     std::istringstream stat(slurp("/proc/" + std::to_string(pid_) + "/stat"));
