@@ -113,9 +113,10 @@ function section(title, text) { return text ? el("section", { class: "notice-tex
 // its redirect), when the study has one.
 function exitPage(content, exit) {
   const children = [].concat(content);
+  document.getElementById("progress").style.visibility = "hidden";  // no tasks to count here
   if (exit && exit.code) children.push(el("p", { text: t(lang, "exit_code") }), el("p", { class: "code", id: "exit-code", text: exit.code }));
-  if (exit && exit.redirect) {
-    children.push(el("p", { text: t(lang, "redirecting") }));
+  if (exit && exit.redirect) {  // a link too: for a browser that stops the redirect
+    children.push(el("p", { text: t(lang, "redirecting") }), el("p", {}, el("a", { id: "exit-link", href: exit.redirect, text: t(lang, "go_now") })));
     setTimeout(() => { location.href = exit.redirect; }, 5000);
   }
   page(...children);
@@ -145,7 +146,7 @@ function consentPage() {
   });
   decline.addEventListener("click", () => {
     const text = study.texts.declined ? study.texts.declined[lang] : t(lang, "declined_default");
-    exitPage([el("h2", { id: "declined", text: t(lang, "decline") }), textBlock(text)], study.return);
+    exitPage([el("h2", { id: "declined", text: t(lang, "declined_title") }), textBlock(text)], study.return);
   });
   setTitle(study.texts.title[lang]);
   const warning = display.viewportProblem(lang);

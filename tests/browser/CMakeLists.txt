@@ -14,8 +14,9 @@ function(percept_add_browser_test case timeout labels)
 endfunction()
 
 # The participant pages on a synthetic study: the flows, synced playback, and what a participant
-# sees at 1366×768, 1920×1080 and on a phone (size, direction, blinding, slow networks, axe-core).
-foreach(case column_ranking row_ranking touch sync presentation_rows presentation_columns)
+# sees at 1366×768, 1920×1080 and on a phone (size, direction, blinding, slow networks, axe-core),
+# and the pages that end a visit early (decline, study full, refused phone: codes, redirects).
+foreach(case column_ranking row_ranking touch sync presentation_rows presentation_columns recruitment)
   percept_add_browser_test(${case} 180 browser)
 endforeach()
 # The analysis report as a reader sees it (analysis/, docs/analysis.md).
