@@ -57,7 +57,13 @@ App::App(const Study& study, Store& db, const fs::path& web_root, std::string ad
       web_root_(fs::canonical(web_root)),
       study_root_(fs::canonical(study.dir)),
       admin_hash_(std::move(admin_hash)),
-      catalogue_(study, blinding_secret(db)) {}
+      catalogue_(study, blinding_secret(db)) {
+  for (const Task& task : study_.tasks) {
+    Task blinded = task;
+    for (auto& id : blinded.items) id = catalogue_.item(id).id;
+    blinded_tasks_.emplace(task.id, std::move(blinded));
+  }
+}
 
 namespace {
 
@@ -186,6 +192,32 @@ Participant App::participant_of(const http::Request& req) {
   return *p;
 }
 
+std::shared_ptr<const App::KnownParticipant> App::known_participant(const http::Request& req) {
+  const std::string token = bearer(req);
+  if (token.empty())
+    throw RequestError(401, "no_session", "this request needs 'Authorization: Bearer <token>'");
+  const std::string hash = crypto::sha256_hex(token);
+  {
+    std::lock_guard lock(known_mutex_);
+    if (const auto it = known_.find(hash); it != known_.end()) return it->second;
+  }
+  const auto p = db_.find_participant(hash);
+  if (!p) throw RequestError(401, "unknown_session", "this session token is not known");
+  return remember(hash, *p);
+}
+
+std::shared_ptr<const App::KnownParticipant> App::remember(const std::string& token_hash,
+                                                           const Participant& p) {
+  auto known = std::make_shared<KnownParticipant>();
+  known->task_order = p.assignment["task_order"].get<std::vector<std::string>>();
+  known->participant = p;
+  constexpr std::size_t bound = 100000;  // about 1 KiB each: memory stays bounded
+  std::lock_guard lock(known_mutex_);
+  if (known_.size() >= bound) known_.clear();
+  known_.emplace(token_hash, known);
+  return known;
+}
+
 void App::require_admin(const http::Request& req) {
   const std::string secret = bearer(req);
   if (secret.empty() || !crypto::constant_time_equal(crypto::sha256_hex(secret), admin_hash_))
@@ -240,6 +272,7 @@ http::Response App::create_session(const http::Request& req) {
     return res;
   }
   const Participant& p = *start.participant;
+  remember(session.token_hash, p);
   const bool resumed = start.kind == SessionStart::Kind::resumed;
   log::debug((resumed ? "resumed participant " : "new participant ") + participant_label(p.id) +
              " (" + p.condition + ")");
@@ -376,11 +409,10 @@ nlohmann::json App::state_json(const Participant& p) {
 void App::post_answer(const std::shared_ptr<const http::Request>& request,
                       const http::Reply& reply) {
   const http::Request& req = *request;
-  Participant p = participant_of(req);
+  const auto known = known_participant(req);
+  const Participant& p = known->participant;
   const AnswerRequest answer = parse_answer_request(req.body());
-  if (p.status == "abandoned")
-    throw RequestError(409, "abandoned", "this session was closed by the researcher");
-  const auto order = p.assignment["task_order"].get<std::vector<std::string>>();
+  const auto& order = known->task_order;
   if (answer.position > static_cast<int>(order.size()))
     throw RequestError(422, "bad_position",
                        "this participant has only " + std::to_string(order.size()) + " tasks");
@@ -390,9 +422,7 @@ void App::post_answer(const std::shared_ptr<const http::Request>& request,
                        "position " + std::to_string(answer.position) + " is task '" + task_id +
                            "', not '" + answer.task.substr(0, 64) + "'");
   const Task& task = study_.task(task_id);
-  const auto& orders = p.assignment["item_orders"];
-  const std::vector<std::string> shown =
-      orders.contains(task_id) ? orders[task_id].get<std::vector<std::string>>() : task.items;
+  const Task& blinded = blinded_tasks_.at(task_id);
   StoredTrial trial;
   trial.trial_id = answer.trial_id;
   trial.position = answer.position;
@@ -400,10 +430,12 @@ void App::post_answer(const std::shared_ptr<const http::Request>& request,
   trial.type = to_string(task.type);
   trial.criterion = task.criterion;
   // Validated against the ids the page was given, so that every message names only those.
-  Task blinded = task;
-  for (auto& id : blinded.items) id = catalogue_.item(id).id;
   std::vector<std::string> shown_blinded;
-  for (const auto& id : shown) shown_blinded.push_back(catalogue_.item(id).id);
+  const auto& orders = p.assignment["item_orders"];
+  if (const auto it = orders.find(task_id); it != orders.end())
+    for (const auto& id : *it) shown_blinded.push_back(catalogue_.item(id.get<std::string>()).id);
+  else
+    shown_blinded = blinded.items;
   trial.answer = real_ids(task, validate_payload(blinded, answer.payload, shown_blinded));
   trial.client_duration_ms = answer.client_duration_ms;
   trial.client = answer.client;
@@ -417,35 +449,36 @@ void App::post_answer(const std::shared_ptr<const http::Request>& request,
   const bool last = answer.position == static_cast<int>(order.size());
   // Answered from the commit's callback, on this connection's strand: no thread waits.
   const std::int64_t id = p.id;
-  db_.submit_async(
-      id, std::move(trial), last,
-      [this, request, reply, status = std::move(p.status), position = answer.position,
-       trial_id = answer.trial_id, last](SubmitOutcome outcome, std::exception_ptr error) {
-        reply.later([=, this] {
-          return finish(*request,
-                        answered(*request, status, position, trial_id, last, outcome, error));
-        });
-      });
+  db_.submit_async(id, std::move(trial), last,
+                   [this, request, reply, position = answer.position, trial_id = answer.trial_id,
+                    last](SubmitOutcome outcome, std::exception_ptr error) {
+                     reply.later([=, this] {
+                       return finish(*request,
+                                     answered(*request, position, trial_id, last, outcome, error));
+                     });
+                   });
 }
 
 // Only what the page needs after an answer (docs/formats.md): it has the tasks from the state
 // it loaded, so the whole state is not sent again (that was most of the server's CPU time).
-http::Response App::answered(const http::Request& req, std::string participant_status, int position,
-                             const std::string& trial_id, bool last, SubmitOutcome outcome,
-                             std::exception_ptr error) {
+http::Response App::answered(const http::Request& req, int position, const std::string& trial_id,
+                             bool last, SubmitOutcome outcome, std::exception_ptr error) {
   try {
     if (error) std::rethrow_exception(error);
     if (outcome == SubmitOutcome::conflict)
       throw RequestError(409, "conflict",
                          "position " + std::to_string(position) +
                              " already has another answer (or this trial id belongs to another)");
+    if (outcome == SubmitOutcome::abandoned)
+      throw RequestError(409, "abandoned", "this session was closed by the researcher");
     if (outcome == SubmitOutcome::out_of_order)
       throw RequestError(
           409, "out_of_order",
           "the tasks before position " + std::to_string(position) + " must be answered first");
     int answered_count = position;  // stored: the store checked it was the next position
+    std::string participant_status;
     if (outcome == SubmitOutcome::stored) {
-      if (last) participant_status = "completed";
+      participant_status = last ? "completed" : "active";  // the store checked: not abandoned
     } else {  // a duplicate: where the participant stands now
       const Participant p = *db_.find_participant(crypto::sha256_hex(bearer(req)));
       answered_count = p.answered;

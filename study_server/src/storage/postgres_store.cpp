@@ -315,8 +315,10 @@ SubmitOutcome PostgresStore::store_one(const Job& job) {
   const pg::Param participant = pg::param(job.participant);
   const pg::Param position = pg::param(t.position);
   // The participant's row lock serialises its answers across front ends.
-  if (c.exec("SELECT 1 FROM participants WHERE id = $1 FOR UPDATE", {participant}).rows() == 0)
-    throw RuntimeError("no participant " + participant_label(job.participant));
+  const pg::Result row =
+      c.exec("SELECT status FROM participants WHERE id = $1 FOR UPDATE", {participant});
+  if (row.rows() == 0) throw RuntimeError("no participant " + participant_label(job.participant));
+  if (row.text(0, 0) == "abandoned") return SubmitOutcome::abandoned;
   const std::string check =
       "SELECT (SELECT participant_id FROM trials WHERE trial_id = $3),"
       " (SELECT position FROM trials WHERE trial_id = $3),"

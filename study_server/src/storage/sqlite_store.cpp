@@ -374,41 +374,59 @@ void SqliteStore::commit_loop() {
   }
 }
 
-// One transaction for the batch, a savepoint per trial (a refused or failed one does not undo
-// the others); the callbacks run only after the commit.
+// One transaction for the batch; the callbacks run only after the commit. A refused or failed
+// trial must not undo the others: the batch runs first without savepoints (a savepoint per
+// trial was a tenth of the commit thread's time), and only if a trial fails is it rolled back
+// and run again with a savepoint per trial.
 void SqliteStore::commit_batch(std::vector<Pending>& batch) {
   std::vector<SubmitOutcome> outcomes(batch.size(), SubmitOutcome::stored);
   std::vector<std::exception_ptr> errors(batch.size());
   {
     std::lock_guard lock(write_mutex_);
-    Connection& c = *writer_;
-    try {
-      Transaction tx(c);
-      const std::int64_t now = now_ms();
-      for (std::size_t i = 0; i < batch.size(); ++i) {
-        c.prepare("SAVEPOINT trial").step();
-        try {
-          outcomes[i] = submit_locked(batch[i], now);
-          c.prepare("RELEASE trial").step();
-        } catch (...) {
-          errors[i] = std::current_exception();
-          c.prepare("ROLLBACK TO trial").step();
-          c.prepare("RELEASE trial").step();
-        }
-      }
-      tx.commit();
-    } catch (...) {
-      for (auto& e : errors)
-        if (!e) e = std::current_exception();  // nothing of this batch is stored
-    }
+    if (!try_batch(batch, false, outcomes, errors)) try_batch(batch, true, outcomes, errors);
   }
   for (std::size_t i = 0; i < batch.size(); ++i) batch[i].done(outcomes[i], errors[i]);
+}
+
+bool SqliteStore::try_batch(std::vector<Pending>& batch, bool savepoints,
+                            std::vector<SubmitOutcome>& outcomes,
+                            std::vector<std::exception_ptr>& errors) {
+  Connection& c = *writer_;
+  std::fill(outcomes.begin(), outcomes.end(), SubmitOutcome::stored);
+  std::fill(errors.begin(), errors.end(), nullptr);
+  try {
+    Transaction tx(c);
+    const std::int64_t now = now_ms();
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (savepoints) c.prepare("SAVEPOINT trial").step();
+      try {
+        outcomes[i] = submit_locked(batch[i], now);
+        if (savepoints) c.prepare("RELEASE trial").step();
+      } catch (...) {
+        if (!savepoints) return false;  // the transaction's scope rolls it all back
+        errors[i] = std::current_exception();
+        c.prepare("ROLLBACK TO trial").step();
+        c.prepare("RELEASE trial").step();
+      }
+    }
+    tx.commit();
+  } catch (...) {
+    for (auto& e : errors)
+      if (!e) e = std::current_exception();  // nothing of this batch is stored
+  }
+  return true;
 }
 
 SubmitOutcome SqliteStore::submit_locked(const Pending& job, std::int64_t now) {
   Connection& c = *writer_;
   const StoredTrial& trial = job.trial;
   const std::int64_t participant = job.participant;
+  {
+    Statement s = c.prepare("SELECT status FROM participants WHERE id = ?");
+    s.bind(1, participant);
+    if (!s.step()) throw RuntimeError("no participant " + participant_label(participant));
+    if (s.text(0) == "abandoned") return SubmitOutcome::abandoned;
+  }
   {
     Statement s = c.prepare("SELECT participant_id, position FROM trials WHERE trial_id = ?");
     s.bind(1, trial.trial_id);

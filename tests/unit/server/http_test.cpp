@@ -209,6 +209,16 @@ TEST_F(HttpTest, StrictBodiesMethodsHostAndHead) {
   expect_error(request(port(), "POST", status_path, R"({"status":"abandoned","x":1})", admin), 400);
   expect_error(request(port(), "POST", status_path, R"({"status":5})", admin), 400);
   expect_error(request(port(), "POST", status_path, R"({"status":"gone"})", admin), 422);
+  // Abandoned after a first answer (the front end knows the participant by then): refused in
+  // the answer's transaction, and accepted again once active.
+  const auto& tasks = s.state["tasks"];
+  ASSERT_EQ(answer(s, valid_answer(tasks[0], "trial-abandon-1")).status, 200);
+  ASSERT_EQ(request(port(), "POST", status_path, R"({"status":"abandoned"})", admin).status, 200);
+  const Reply refused = answer(s, valid_answer(tasks[1], "trial-abandon-2"));
+  expect_error(refused, 409);
+  EXPECT_NE(refused.body.find("\"abandoned\""), std::string::npos) << refused.body;
+  ASSERT_EQ(request(port(), "POST", status_path, R"({"status":"active"})", admin).status, 200);
+  EXPECT_EQ(answer(s, valid_answer(tasks[1], "trial-abandon-2")).status, 200);
 
   // A wrong method on an existing endpoint: 405 naming the right ones.
   for (const auto& [method, path, allow] :

@@ -187,6 +187,18 @@ TEST_P(StoreConformance, OutOfOrderAnswersAreRefused) {
   EXPECT_EQ(store->find_participant("token-a")->status, "active");
 }
 
+// Checked in the answer's transaction: a front end that caches participants cannot store an
+// answer of one that the researcher (on any front end) has abandoned.
+TEST_P(StoreConformance, AnAbandonedParticipantCannotAnswer) {
+  const auto p = participant("token-a");
+  EXPECT_EQ(store->submit(p.id, trial("trial-0001", 1), false), SubmitOutcome::stored);
+  EXPECT_TRUE(store->set_status(p.id, "abandoned", true));
+  EXPECT_EQ(store->submit(p.id, trial("trial-0002", 2), false), SubmitOutcome::abandoned);
+  EXPECT_EQ(store->count_trials(), 1);
+  EXPECT_TRUE(store->set_status(p.id, "active", true));  // back: answers again
+  EXPECT_EQ(store->submit(p.id, trial("trial-0002", 2), false), SubmitOutcome::stored);
+}
+
 TEST_P(StoreConformance, CompletionIsInTheAnswersTransaction) {
   const auto p = participant("token-a");
   EXPECT_EQ(store->submit(p.id, trial("trial-0001", 1), true), SubmitOutcome::stored);

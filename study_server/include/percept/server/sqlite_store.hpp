@@ -52,6 +52,10 @@ class SqliteStore final : public Store {
   };
   void commit_loop();
   void commit_batch(std::vector<Pending>& batch);
+  // One try at the batch's transaction; false (nothing stored) when a trial failed and there
+  // were no savepoints to undo it alone.
+  bool try_batch(std::vector<Pending>& batch, bool savepoints, std::vector<SubmitOutcome>& outcomes,
+                 std::vector<std::exception_ptr>& errors);
   SubmitOutcome submit_locked(const Pending& job, std::int64_t now);
   void migrate();
 

@@ -54,7 +54,9 @@ struct StoredTrial {
 };
 
 // out_of_order: an earlier position has no answer yet.
-enum class SubmitOutcome { stored, duplicate, conflict, out_of_order };
+// abandoned: the researcher closed this participant (checked in the answer's transaction, so
+// that a front end that caches participants never stores an answer of an abandoned one).
+enum class SubmitOutcome { stored, duplicate, conflict, out_of_order, abandoned };
 
 // What the assignment policy sees, read inside the store's transaction: per condition, the
 // participants that count for the balance (completed, or active and seen at or after
