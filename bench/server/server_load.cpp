@@ -4,6 +4,7 @@
 // Also the raw fsync rate of this disk (write + fdatasync of 4 KiB) and the server's CPU time
 // per answer, so that runs on a shared machine can be compared.
 //   server_load [--seconds S] [--levels 1,16,64,256] [--server-threads N] [--db STRING]
+//               [--server PATH-TO-ANOTHER-PERCEPT]
 #include <fcntl.h>
 #include <sqlite3.h>
 #include <sys/resource.h>
@@ -138,17 +139,26 @@ double own_cpu_seconds() {
          static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
+// The 1, 5 and 15 minute load averages (other work on a shared machine shows here).
+std::string load_average() {
+  std::istringstream in(slurp("/proc/loadavg"));
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one + " " + five + " " + fifteen;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   double seconds = 3;
   std::string threads = "4";
-  std::string db;
+  std::string db, server_exe;  // --server: another percept (a baseline build) on the same load
   std::vector<int> levels = {1, 16, 64, 256};
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--server-threads") threads = argv[i + 1];
     if (a == "--db") db = argv[i + 1];
+    if (a == "--server") server_exe = argv[i + 1];
     if (a == "--seconds") seconds = std::clamp(std::stod(argv[i + 1]), 0.2, 20.0);
     if (a == "--levels") {
       levels.clear();
@@ -159,21 +169,27 @@ int main(int argc, char** argv) {
   }
   const fs::path work = temp_dir("bench");
   make_study(work / "study", "columns");
-  ServerProcess server(work / "study", db.empty() ? (work / "db.sqlite").string() : db, work,
-                       {"--max-connections", "2048", "--threads", threads});
+  ServerProcess server(
+      work / "study", db.empty() ? (work / "db.sqlite").string() : db, work,
+      {"--max-connections", "2048", "--threads", threads},
+      server_exe.empty()
+          ? std::vector<std::string>{}
+          : std::vector<std::string>{"/bin/sh", "-c", "shift; exec \"$0\" \"$@\"", server_exe});
   const unsigned short port = server.port;
   nlohmann::json report = {{"fsync_commit_ms", fsync_commit_ms(work)},
                            {"raw_fsyncs_per_s", raw_fsyncs_per_s(work)},
                            {"levels", nlohmann::json::array()}};
-  std::printf("raw fsync: %.0f/s; one synchronous=FULL SQLite commit: %.2f ms\n",
+  report["load_average_at_start"] = load_average();
+  std::printf("load average %s; raw fsync: %.0f/s; one synchronous=FULL SQLite commit: %.2f ms\n",
+              report["load_average_at_start"].get<std::string>().c_str(),
               report["raw_fsyncs_per_s"].get<double>(), report["fsync_commit_ms"].get<double>());
 
   for (int c : levels) {
     // Durable answers: each connection walks through fresh participants' four tasks in order.
     // Sessions are made before the timed part (they are writes too, but not what is measured).
-    const std::size_t max_answers = 40000;
+    const std::size_t max_answers = 200000;
     const std::size_t per_conn =
-        std::max<std::size_t>(8, static_cast<std::size_t>(2500 * seconds / c) + 4);
+        std::max<std::size_t>(8, static_cast<std::size_t>(5000 * seconds / c) + 4);
     std::vector<std::vector<std::pair<std::string, std::vector<std::string>>>> pools(
         c);  // token, answers
     {
@@ -240,6 +256,9 @@ int main(int argc, char** argv) {
     report["levels"].push_back(level);
   }
   server.stop(SIGTERM);
+  report["load_average_at_end"] = load_average();
+  std::printf("load average at the end %s\n",
+              report["load_average_at_end"].get<std::string>().c_str());
   std::cout << report.dump(2) << std::endl;
   fs::remove_all(work);
 }
