@@ -112,10 +112,14 @@ TEST_F(HttpTest, CompletionCodeOnlyAfterTheLastAnswer) {
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const Reply r = answer(s, valid_answer(tasks[i], "trial-done-" + std::to_string(i)));
     ASSERT_EQ(r.status, 200) << r.body;
-    const auto state = nlohmann::json::parse(r.body)["state"];
-    EXPECT_EQ(state.contains("completion"), i + 1 == tasks.size());
+    // Only where the participant stands, not the whole state again.
+    const auto reply = nlohmann::json::parse(r.body);
+    EXPECT_FALSE(reply.contains("state"));
+    EXPECT_EQ(reply["answered"], i + 1);
+    EXPECT_EQ(reply["status"], i + 1 == tasks.size() ? "completed" : "active");
+    EXPECT_EQ(reply.contains("completion"), i + 1 == tasks.size());
     if (i + 1 == tasks.size()) {
-      EXPECT_EQ(state["completion"]["code"], "C0DE-10");
+      EXPECT_EQ(reply["completion"]["code"], "C0DE-10");
     }
   }
   const Reply late = answer(s, valid_answer(tasks[0], "trial-late-01"));
@@ -205,6 +209,16 @@ TEST_F(HttpTest, StrictBodiesMethodsHostAndHead) {
   expect_error(request(port(), "POST", status_path, R"({"status":"abandoned","x":1})", admin), 400);
   expect_error(request(port(), "POST", status_path, R"({"status":5})", admin), 400);
   expect_error(request(port(), "POST", status_path, R"({"status":"gone"})", admin), 422);
+  // Abandoned after a first answer (the front end knows the participant by then): refused in
+  // the answer's transaction, and accepted again once active.
+  const auto& tasks = s.state["tasks"];
+  ASSERT_EQ(answer(s, valid_answer(tasks[0], "trial-abandon-1")).status, 200);
+  ASSERT_EQ(request(port(), "POST", status_path, R"({"status":"abandoned"})", admin).status, 200);
+  const Reply refused = answer(s, valid_answer(tasks[1], "trial-abandon-2"));
+  expect_error(refused, 409);
+  EXPECT_NE(refused.body.find("\"abandoned\""), std::string::npos) << refused.body;
+  ASSERT_EQ(request(port(), "POST", status_path, R"({"status":"active"})", admin).status, 200);
+  EXPECT_EQ(answer(s, valid_answer(tasks[1], "trial-abandon-2")).status, 200);
 
   // A wrong method on an existing endpoint: 405 naming the right ones.
   for (const auto& [method, path, allow] :
