@@ -31,7 +31,8 @@ TEST(ExternalReport, NamesTheExternalMethodsAndRanksThem) {
     if (m == "mine") item["attributes"]["external"] = true;
     items.push_back(item);
   }
-  std::ofstream(dir / "manifest.json") << json{{"items", items}}.dump();
+  std::ofstream(dir / "manifest.json")
+      << json{{"format", "percept-manifest/1"}, {"items", items}}.dump();
   const auto manifest = pa::read_manifest((dir / "manifest.json").string());
   EXPECT_TRUE(manifest.at("ball-mine").external);
   EXPECT_FALSE(manifest.at("ball-shower_door").external);

@@ -67,15 +67,14 @@ TEST(ForcedChoiceHttp, PairsAreBlindAnsweredAndExported) {
   answer["choices"][2] = coherence["pairs"][2][1];
   Reply ok = request(port, "POST", "/api/answer", answer.dump(), s.auth());
   ASSERT_EQ(ok.status, 200) << ok.body;
-  s.state = nlohmann::json::parse(ok.body)["state"];
+  // The reply says where the participant stands; the tasks are the ones the session sent.
   for (int position = 2; position <= 3; ++position) {
     const auto next =
         valid_answer(s.state["tasks"][position - 1], "trial-fc-ok0" + std::to_string(position));
     ok = request(port, "POST", "/api/answer", next.dump(), s.auth());
     ASSERT_EQ(ok.status, 200) << ok.body;
-    s.state = nlohmann::json::parse(ok.body)["state"];
   }
-  EXPECT_EQ(s.state["status"], "completed");
+  EXPECT_EQ(nlohmann::json::parse(ok.body)["status"], "completed");
 
   const std::string prefix = "admin secret (shown once, stored hashed): ";
   const std::string log = server.output();
