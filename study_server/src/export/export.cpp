@@ -148,20 +148,10 @@ const char* const appended_header =
     "catch_discordant_pairs,catch_tolerance,screen_w,screen_h,playback_clips,playback_samples,"
     "playback_in_sync_share,presented_frames,events";
 
-std::string appended_cells(const Participant& p, bool exclude, const StoredTrial& t,
-                           const std::string& row_type, const std::string& field,
-                           const std::string& value) {
-  const auto& info = t.task_info;
-  const auto& display = member(t.client, "display");
-  const auto& playback = member(t.client, "playback");
-  const auto& ends = member(info, "ends");
-  const auto& catch_result = member(info, "catch");
-  const auto& orders = member(p.assignment, "item_orders");
+// The appended columns, in three parts computed once each: what the row says (row_type, trial_id,
+// field, value), what the participant says, what the trial says.
+std::string participant_cells(const Participant& p, bool exclude) {
   const std::string cells[] = {
-      row_type,
-      t.trial_id,
-      field,
-      value,
       p.language,
       p.started_at,
       p.finished_at,
@@ -170,18 +160,28 @@ std::string appended_cells(const Participant& p, bool exclude, const StoredTrial
       p.recruitment_id,
       json_cell(p.recruitment),
       json_cell(p.environment),
-      p.assignment.contains("task_order") ? json_cell(p.assignment["task_order"]) : "",
-      orders.contains(t.task) ? json_cell(orders[t.task]) : "",
-      report_cell(ends, "last"),
-      report_cell(catch_result, "discordant_pairs"),
-      report_cell(catch_result, "tolerance"),
-      pair_cell(display, "screen", 0),
-      pair_cell(display, "screen", 1),
-      report_cell(playback, "clips"),
-      report_cell(playback, "samples"),
-      report_cell(playback, "in_sync_share"),
-      report_cell(playback, "presented_frames"),
-      t.client.contains("events") ? json_cell(t.client["events"]) : ""};
+      p.assignment.contains("task_order") ? json_cell(p.assignment["task_order"]) : ""};
+  return comma_cells(cells);
+}
+
+std::string trial_cells(const Participant& p, const StoredTrial& t) {
+  const auto& info = t.task_info;
+  const auto& display = member(t.client, "display");
+  const auto& playback = member(t.client, "playback");
+  const auto& ends = member(info, "ends");
+  const auto& catch_result = member(info, "catch");
+  const auto& orders = member(p.assignment, "item_orders");
+  const std::string cells[] = {orders.contains(t.task) ? json_cell(orders[t.task]) : "",
+                               report_cell(ends, "last"),
+                               report_cell(catch_result, "discordant_pairs"),
+                               report_cell(catch_result, "tolerance"),
+                               pair_cell(display, "screen", 0),
+                               pair_cell(display, "screen", 1),
+                               report_cell(playback, "clips"),
+                               report_cell(playback, "samples"),
+                               report_cell(playback, "in_sync_share"),
+                               report_cell(playback, "presented_frames"),
+                               t.client.contains("events") ? json_cell(t.client["events"]) : ""};
   return comma_cells(cells);
 }
 
@@ -206,23 +206,24 @@ std::size_t export_responses(Store& db, ExportFormat format, std::ostream& out) 
       return;
     }
     const std::string who = participant_label(p.id);
-    const bool exclude = excluded(stored);
-    const auto begin_row = [&](const StoredTrial& t) -> std::ostream& {
-      return out << csv_cell(who) << ',' << csv_cell(p.status) << ',' << csv_cell(p.condition)
-                 << ',' << csv_cell(t.task) << ',' << csv_cell(t.type) << ','
-                 << csv_cell(t.criterion) << ',' << t.position << ',';
-    };
-    const auto end_row = [&](const StoredTrial& t) -> std::ostream& {
-      return out << ',' << number(t.client_duration_ms) << ','
-                 << (t.server_duration_ms ? number(*t.server_duration_ms) : "") << ','
-                 << csv_cell(t.received_at) << report_cells(t);
-    };
-    for (const auto& t : stored)
+    const std::string participant_part = participant_cells(p, excluded(stored));
+    for (const auto& t : stored) {
+      // Everything but the row's own cells is the trial's: built once, not once per row.
+      const std::string begin = csv_cell(who) + ',' + csv_cell(p.status) + ',' +
+                                csv_cell(p.condition) + ',' + csv_cell(t.task) + ',' +
+                                csv_cell(t.type) + ',' + csv_cell(t.criterion) + ',' +
+                                std::to_string(t.position) + ',';
+      const std::string end = ',' + number(t.client_duration_ms) + ',' +
+                              (t.server_duration_ms ? number(*t.server_duration_ms) : "") + ',' +
+                              csv_cell(t.received_at) + report_cells(t);
+      const std::string trial_part = trial_cells(p, t);
       kind_of(t).csv_rows(t, [&](const CsvRow& row) {
-        begin_row(t) << csv_cell(row.item) << ',' << csv_cell(row.rank_position) << ','
-                     << csv_cell(row.tied_with);
-        end_row(t) << appended_cells(p, exclude, t, row.row_type, row.field, row.value) << '\n';
+        const std::string row_part[] = {row.row_type, t.trial_id, row.field, row.value};
+        out << begin << csv_cell(row.item) << ',' << csv_cell(row.rank_position) << ','
+            << csv_cell(row.tied_with) << end << comma_cells(row_part) << participant_part
+            << trial_part << '\n';
       });
+    }
   });
   out.flush();
   return count;
