@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "../../tests/unit/server/study_client.hpp"
+#include "load_loop.hpp"
 
 namespace {
 using namespace percept::test;
@@ -26,81 +27,10 @@ namespace beast = boost::beast;
 namespace bhttp = beast::http;
 using Clock = std::chrono::steady_clock;
 
-// A keep-alive connection that sends requests one after the other.
-class Connection {
- public:
-  explicit Connection(unsigned short port) : stream_(ioc_) {
-    stream_.connect({boost::asio::ip::make_address("127.0.0.1"), port});
-    stream_.socket().set_option(boost::asio::ip::tcp::no_delay(true));
-  }
-  int send(bhttp::verb method, const std::string& target, const std::string& body,
-           const std::string& token) {
-    bhttp::request<bhttp::string_body> req{method, target, 11};
-    req.set(bhttp::field::host, "127.0.0.1");
-    if (!token.empty()) req.set(bhttp::field::authorization, "Bearer " + token);
-    req.keep_alive(true);
-    req.body() = body;
-    req.prepare_payload();
-    bhttp::write(stream_, req);
-    bhttp::response<bhttp::string_body> res;
-    bhttp::read(stream_, buffer_, res);
-    return static_cast<int>(res.result_int());
-  }
-
- private:
-  boost::asio::io_context ioc_;
-  beast::tcp_stream stream_;
-  beast::flat_buffer buffer_;
-};
-
-struct Result {
-  std::size_t ok = 0, failed = 0;
-  double seconds = 0;
-  std::vector<double> latencies_ms;
-};
-
 double percentile(std::vector<double>& v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
-
-// Runs `connections` clients for `seconds`; each calls `work(connection, index)` in a loop.
-template <class Work>
-Result run_level(unsigned short port, int connections, double seconds, std::size_t max_requests,
-                 Work work) {
-  Result result;
-  std::mutex mutex;
-  std::atomic<std::size_t> issued{0};
-  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
-  std::vector<std::thread> threads;
-  const auto start = Clock::now();
-  for (int c = 0; c < connections; ++c) {
-    threads.emplace_back([&, c] {
-      std::vector<double> local;
-      std::size_t ok = 0, failed = 0;
-      try {
-        Connection conn(port);
-        for (std::size_t i = 0; Clock::now() < end && issued++ < max_requests; ++i) {
-          const auto t0 = Clock::now();
-          const int outcome = work(conn, c, i);
-          if (outcome < 0) break;  // this connection has nothing left to send
-          const bool good = outcome > 0;
-          local.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-          (good ? ok : failed)++;
-        }
-      } catch (const std::exception&) {
-        ++failed;
-      }
-      std::lock_guard lock(mutex);
-      result.ok += ok;
-      result.failed += failed;
-      result.latencies_ms.insert(result.latencies_ms.end(), local.begin(), local.end());
-    });
-  }
-  for (auto& t : threads) t.join();
-  result.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return result;
 }
 
 double fsync_commit_ms(const fs::path& dir) {
@@ -190,8 +120,7 @@ int main(int argc, char** argv) {
     const std::size_t max_answers = 200000;
     const std::size_t per_conn =
         std::max<std::size_t>(8, static_cast<std::size_t>(5000 * seconds / c) + 4);
-    std::vector<std::vector<std::pair<std::string, std::vector<std::string>>>> pools(
-        c);  // token, answers
+    std::vector<std::vector<std::string>> pools(c);  // per connection: its requests' bytes
     {
       std::vector<std::thread> makers;
       for (int k = 0; k < std::min(c, 16); ++k)
@@ -199,14 +128,14 @@ int main(int argc, char** argv) {
           for (int j = k; j < c; j += std::min(c, 16))
             for (std::size_t s = 0; s < (per_conn + 3) / 4; ++s) {
               const Session session = start_session(port);
-              std::vector<std::string> bodies;
               int n = 0;
               for (const auto& task : session.state["tasks"])
-                bodies.push_back(
+                pools[j].push_back(percept::bench::http_request(
+                    "POST", "/api/answer",
                     valid_answer(task, "bench-" + std::to_string(c) + "-" + std::to_string(j) +
                                            "-" + std::to_string(s) + "-" + std::to_string(n++))
-                        .dump());
-              pools[j].push_back({session.token, bodies});
+                        .dump(),
+                    session.token));
             }
         });
       for (auto& t : makers) t.join();
@@ -215,17 +144,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "timing answers at %d connections (server pid %d)\n", c,
                  static_cast<int>(server.pid()));
     const double server_cpu0 = server.cpu_seconds(), client_cpu0 = own_cpu_seconds();
-    Result answers =
-        run_level(port, c, seconds, max_answers, [&](Connection& conn, int j, std::size_t i) {
-          if (i / 4 >= pools[j].size()) return -1;  // pool used up: stop, never resend
-          const auto& [token, bodies] = pools[j][i / 4];
-          return conn.send(bhttp::verb::post, "/api/answer", bodies[i % 4], token) == 200 ? 1 : 0;
-        });
+    auto answers =
+        percept::bench::run_load(port, c, seconds, max_answers, 200,
+                                 [&](int j, std::size_t i) -> std::optional<std::string> {
+                                   if (i >= pools[j].size())
+                                     return std::nullopt;  // pool used up: stop, never resend
+                                   return pools[j][i];
+                                 });
     const double server_cpu = server.cpu_seconds() - server_cpu0,
                  client_cpu = own_cpu_seconds() - client_cpu0;
-    Result gets = run_level(port, c, seconds, 400000, [&](Connection& conn, int, std::size_t) {
-      return conn.send(bhttp::verb::get, "/style.css", "", "") == 200 ? 1 : 0;
-    });
+    const std::string get = percept::bench::http_request("GET", "/style.css", "", "");
+    auto gets = percept::bench::run_load(port, c, seconds, 400000, 200,
+                                         [&](int, std::size_t) { return get; });
     nlohmann::json level = {
         {"connections", c},
         {"answers_per_s", answers.ok / answers.seconds},

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <map>
+#include <unordered_map>
 
 #include "percept/core/errors.hpp"
 
@@ -128,6 +129,9 @@ class Statement {
 struct SqliteStore::Connection {
   sqlite3* db = nullptr;
   std::map<std::string, sqlite3_stmt*> cache;
+  // Statements from string literals, found by the literal's address: the answer path runs
+  // eight per answer, and building and comparing the SQL text was a tenth of the commit thread.
+  std::unordered_map<const char*, sqlite3_stmt*> literals;
 
   Connection(const std::filesystem::path& file, int flags) {
     if (sqlite3_open_v2(file.c_str(), &db, flags | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
@@ -139,18 +143,25 @@ struct SqliteStore::Connection {
   }
   ~Connection() {
     for (auto& [sql, stmt] : cache) sqlite3_finalize(stmt);
+    for (auto& [sql, stmt] : literals) sqlite3_finalize(stmt);
     sqlite3_close(db);
   }
   Statement prepare(const std::string& sql) {
     auto it = cache.find(sql);
-    if (it == cache.end()) {
-      sqlite3_stmt* stmt = nullptr;
-      if (sqlite3_prepare_v3(db, sql.c_str(), -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) !=
-          SQLITE_OK)
-        fail(db);
-      it = cache.emplace(sql, stmt).first;
-    }
+    if (it == cache.end()) it = cache.emplace(sql, compile(sql.c_str())).first;
     return Statement(db, it->second);
+  }
+  template <std::size_t N>
+  Statement prepare(const char (&sql)[N]) {
+    auto it = literals.find(sql);
+    if (it == literals.end()) it = literals.emplace(sql, compile(sql)).first;
+    return Statement(db, it->second);
+  }
+  sqlite3_stmt* compile(const char* sql) {
+    sqlite3_stmt* stmt = nullptr;
+    if (sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, &stmt, nullptr) != SQLITE_OK)
+      fail(db);
+    return stmt;
   }
   void exec(const char* sql) {
     char* err = nullptr;
@@ -232,6 +243,10 @@ SqliteStore::SqliteStore(const std::filesystem::path& file, bool read_only) {
     return;
   }
   writer_ = std::make_unique<Connection>(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  // A new database gets 16 KiB pages (an existing one keeps its own): a commit writes each
+  // changed page as one WAL frame, two write calls each, and an answer's trial row is about a
+  // kilobyte, so 4 KiB pages made the writes, not the fsync, the commit thread's main cost.
+  writer_->exec("PRAGMA page_size=16384");
   writer_->exec("PRAGMA journal_mode=WAL");
   writer_->exec("PRAGMA synchronous=FULL");
   writer_->exec("PRAGMA foreign_keys=ON");
@@ -354,7 +369,11 @@ void SqliteStore::submit_async(std::int64_t participant, StoredTrial trial, bool
   if (!writer_) throw RuntimeError("the database is open read only");
   {
     std::lock_guard lock(queue_mutex_);
-    queue_.push_back({participant, std::move(trial), completes, std::move(done)});
+    // Serialised here, on the handler's thread: the commit thread is the one serial step.
+    std::string answer = trial.answer.dump(), client = trial.client.dump(),
+                task_info = trial.task_info.dump();
+    queue_.push_back({participant, std::move(trial), completes, std::move(done), std::move(answer),
+                      std::move(client), std::move(task_info)});
   }
   queue_cv_.notify_one();
 }
@@ -397,10 +416,11 @@ bool SqliteStore::try_batch(std::vector<Pending>& batch, bool savepoints,
   try {
     Transaction tx(c);
     const std::int64_t now = now_ms();
+    const std::string now_text = iso8601(now);
     for (std::size_t i = 0; i < batch.size(); ++i) {
       if (savepoints) c.prepare("SAVEPOINT trial").step();
       try {
-        outcomes[i] = submit_locked(batch[i], now);
+        outcomes[i] = submit_locked(batch[i], now, now_text);
         if (savepoints) c.prepare("RELEASE trial").step();
       } catch (...) {
         if (!savepoints) return false;  // the transaction's scope rolls it all back
@@ -417,41 +437,31 @@ bool SqliteStore::try_batch(std::vector<Pending>& batch, bool savepoints,
   return true;
 }
 
-SubmitOutcome SqliteStore::submit_locked(const Pending& job, std::int64_t now) {
+SubmitOutcome SqliteStore::submit_locked(const Pending& job, std::int64_t now,
+                                         const std::string& now_text) {
   Connection& c = *writer_;
   const StoredTrial& trial = job.trial;
   const std::int64_t participant = job.participant;
-  {
-    Statement s = c.prepare("SELECT status FROM participants WHERE id = ?");
-    s.bind(1, participant);
-    if (!s.step()) throw RuntimeError("no participant " + participant_label(participant));
-    if (s.text(0) == "abandoned") return SubmitOutcome::abandoned;
-  }
-  {
-    Statement s = c.prepare("SELECT participant_id, position FROM trials WHERE trial_id = ?");
-    s.bind(1, trial.trial_id);
-    if (s.step())
-      return s.integer(0) == participant && s.integer(1) == trial.position
-                 ? SubmitOutcome::duplicate
-                 : SubmitOutcome::conflict;
-  }
-  {
-    Statement s = c.prepare("SELECT 1 FROM trials WHERE participant_id = ? AND position = ?");
-    s.bind(1, participant).bind(2, trial.position);
-    if (s.step()) return SubmitOutcome::conflict;
-  }
-  {
-    Statement s = c.prepare("SELECT COUNT(*) FROM trials WHERE participant_id = ?");
-    s.bind(1, participant);
-    s.step();
-    if (s.integer(0) != trial.position - 1) return SubmitOutcome::out_of_order;
-  }
+  // Every check in one statement (one step instead of five): the participant's status, the
+  // trial id's owner, whether the position is taken, how many are stored, when it was served.
   std::optional<std::int64_t> served;
   {
-    Statement s =
-        c.prepare("SELECT served_ms FROM task_views WHERE participant_id = ? AND position = ?");
-    s.bind(1, participant).bind(2, trial.position);
-    if (s.step()) served = s.integer(0);
+    Statement check = c.prepare(
+        "SELECT p.status, t.participant_id, t.position,"
+        " EXISTS(SELECT 1 FROM trials WHERE participant_id = ?1 AND position = ?3),"
+        " (SELECT COUNT(*) FROM trials WHERE participant_id = ?1),"
+        " (SELECT served_ms FROM task_views WHERE participant_id = ?1 AND position = ?3)"
+        " FROM participants p LEFT JOIN trials t ON t.trial_id = ?2 WHERE p.id = ?1");
+    check.bind(1, participant).bind(2, trial.trial_id).bind(3, trial.position);
+    if (!check.step()) throw RuntimeError("no participant " + participant_label(participant));
+    if (check.text(0) == "abandoned") return SubmitOutcome::abandoned;
+    if (!check.is_null(1))
+      return check.integer(1) == participant && check.integer(2) == trial.position
+                 ? SubmitOutcome::duplicate
+                 : SubmitOutcome::conflict;
+    if (check.integer(3) != 0) return SubmitOutcome::conflict;
+    if (check.integer(4) != trial.position - 1) return SubmitOutcome::out_of_order;
+    if (!check.is_null(5)) served = check.integer(5);
   }
   Statement ins = c.prepare(
       "INSERT INTO trials(participant_id, trial_id, position, task, type, criterion,"
@@ -463,19 +473,19 @@ SubmitOutcome SqliteStore::submit_locked(const Pending& job, std::int64_t now) {
       .bind(4, trial.task)
       .bind(5, trial.type)
       .bind(6, trial.criterion)
-      .bind(7, trial.answer.dump())
+      .bind(7, job.answer)
       .bind(8, trial.client_duration_ms);
   if (served)
     ins.bind(9, static_cast<double>(now - *served));
   else
     ins.bind_null(9);
-  ins.bind(10, now_iso8601()).bind(11, trial.client.dump()).bind(12, trial.task_info.dump());
+  ins.bind(10, now_text).bind(11, job.client).bind(12, job.task_info);
   ins.step();
   if (job.completes) {
     Statement s = c.prepare(
         "UPDATE participants SET status = 'completed', finished_at = ?, last_seen_ms = ? "
         "WHERE id = ?");
-    s.bind(1, now_iso8601()).bind(2, now).bind(3, participant).step();
+    s.bind(1, now_text).bind(2, now).bind(3, participant).step();
   } else {
     Statement s = c.prepare("UPDATE participants SET last_seen_ms = ? WHERE id = ?");
     s.bind(1, now).bind(2, participant).step();

@@ -147,6 +147,41 @@ TEST_F(StorageTest, WalAndFullSync) {
   sqlite3_close(raw);
 }
 
+// The page size of a database file (PRAGMA page_size, read by another connection).
+int page_size(const fs::path& file) {
+  sqlite3* raw = nullptr;
+  EXPECT_EQ(sqlite3_open(file.c_str(), &raw), SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(raw, "PRAGMA page_size", -1, &s, nullptr);
+  const int size = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
+  sqlite3_finalize(s);
+  sqlite3_close(raw);
+  return size;
+}
+
+// A new database gets 16 KiB pages (fewer WAL frames per commit); an existing one keeps its own
+// and still takes answers.
+TEST_F(StorageTest, NewDatabasesGetLargePagesOldOnesKeepTheirs) {
+  { SqliteStore db(dir / "new.sqlite"); }
+  EXPECT_EQ(page_size(dir / "new.sqlite"), 16384);
+  write_schema_1(dir / "old.sqlite");
+  EXPECT_EQ(page_size(dir / "old.sqlite"), 4096);
+  const Study study = two_condition_study();
+  {
+    SqliteStore db(dir / "old.sqlite");
+    const Participant p = create(db, study, "tok", "en", nlohmann::json::object());
+    StoredTrial t;
+    t.trial_id = "t-1";
+    t.position = 1;
+    t.task = p.assignment["task_order"][0];
+    t.type = "column_ranking";
+    t.answer = nlohmann::json::array();
+    EXPECT_EQ(db.submit(p.id, t, false), SubmitOutcome::stored);
+    EXPECT_EQ(db.integrity_check(), "ok");
+  }
+  EXPECT_EQ(page_size(dir / "old.sqlite"), 4096);
+}
+
 TEST_F(StorageTest, ItemOrdersArePermutationsAndStored) {
   const Study study = two_condition_study();
   SqliteStore db(dir / "a.sqlite");

@@ -49,6 +49,7 @@ class SqliteStore final : public Store {
     StoredTrial trial;
     bool completes;
     SubmitCallback done;
+    std::string answer, client, task_info;  // the trial's JSON columns, serialised
   };
   void commit_loop();
   void commit_batch(std::vector<Pending>& batch);
@@ -56,7 +57,7 @@ class SqliteStore final : public Store {
   // were no savepoints to undo it alone.
   bool try_batch(std::vector<Pending>& batch, bool savepoints, std::vector<SubmitOutcome>& outcomes,
                  std::vector<std::exception_ptr>& errors);
-  SubmitOutcome submit_locked(const Pending& job, std::int64_t now);
+  SubmitOutcome submit_locked(const Pending& job, std::int64_t now, const std::string& now_text);
   void migrate();
 
   std::unique_ptr<Connection> writer_, reader_;
