@@ -81,16 +81,15 @@ void register_analyze_command(CLI::App& app) {
     nlohmann::json summary{{"out", a->out}, {"files", files}, {"tasks", nlohmann::json::array()}};
     std::ostringstream text;
     text << "wrote " << files.size() << " files to " << a->out << " (report.html)\n";
-    for (const auto& t : results["tasks"]) {
-      const auto& w = t["kendall_w"]["merged"];
-      summary["tasks"].push_back({{"task", t["task"]},
-                                  {"judges", t["judges"]},
-                                  {"items", t["items"].size()},
-                                  {"W", w.value("W", nlohmann::json())},
-                                  {"p", w.value("p", nlohmann::json())}});
-      text << "task " << t["task"].get<std::string>() << ": " << t["judges"] << " judges, "
-           << t["items"].size() << " items, W = "
-           << (w.contains("W") ? cli_util::fmt(w["W"].get<double>()) : "undefined") << "\n";
+    for (const auto& t : results.tasks) {
+      const auto& w = t.kendall_w;
+      summary["tasks"].push_back({{"task", t.task},
+                                  {"judges", t.judges},
+                                  {"items", t.items.size()},
+                                  {"W", w.error ? nlohmann::json() : nlohmann::json(w.W)},
+                                  {"p", w.error ? nlohmann::json() : nlohmann::json(w.p)}});
+      text << "task " << t.task << ": " << t.judges << " judges, " << t.items.size()
+           << " items, W = " << (w.error ? "undefined" : cli_util::fmt(w.W)) << "\n";
     }
     cli::print_result(summary, text.str());
   });

@@ -24,23 +24,28 @@ namespace percept::analysis {
 namespace {
 
 using nlohmann::json;
+namespace res = formats::results;
 
-json w_json(const KendallW& w, const KendallW& u) {
-  return {{"W", w.W}, {"W_uncorrected", u.W}, {"chi2", w.chi2}, {"df", w.df},
-          {"p", w.p}, {"log10_p", w.log10_p}, {"m", w.m},       {"n", w.n}};
-}
-
-json five_json(const FiveNumber& f) {
-  return {{"min", f.min}, {"q1", f.q1}, {"median", f.median}, {"q3", f.q3}, {"max", f.max}};
-}
+res::FiveNumbers five_of(const FiveNumber& f) { return {f.min, f.q1, f.median, f.q3, f.max}; }
 
 // Kendall's W of a subset of judges, or the reason it is undefined.
-json w_of(const RankingMatrix& m) {
+res::Concordance w_of(const RankingMatrix& m) {
+  res::Concordance out;
+  out.m = m.judges();
   try {
-    return w_json(kendall_w(m, true), kendall_w(m, false));
+    const KendallW w = kendall_w(m, true), u = kendall_w(m, false);
+    out.m = w.m;
+    out.W = w.W;
+    out.W_uncorrected = u.W;
+    out.chi2 = w.chi2;
+    out.df = w.df;
+    out.p = w.p;
+    out.log10_p = w.log10_p;
+    out.n = w.n;
   } catch (const RuntimeError& e) {
-    return {{"error", e.what()}, {"m", m.judges()}};
+    out.error = e.what();
   }
+  return out;
 }
 
 struct TaskData {
@@ -52,29 +57,23 @@ struct TaskData {
   std::vector<double> durations_s;  // NaN when absent
 };
 
-json pairwise_json(const std::vector<PairComparison>& pairs, const std::vector<std::string>& ids) {
-  json out = json::array();
+std::vector<res::PairTest> pairs_of(const std::vector<PairComparison>& pairs,
+                                    const std::vector<std::string>& ids) {
+  std::vector<res::PairTest> out;
   for (const auto& c : pairs)
-    out.push_back({{"a", ids[c.a]},
-                   {"b", ids[c.b]},
-                   {"statistic", c.statistic},
-                   {"p", c.p},
-                   {"log10_p", c.log10_p},
-                   {"p_adjusted", c.p_adjusted},
-                   {"significant", c.significant},
-                   {"method", c.method}});
+    out.push_back(
+        {ids[c.a], ids[c.b], c.statistic, c.p, c.log10_p, c.p_adjusted, c.significant, c.method});
   return out;
 }
 
-json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& manifest,
-                  const MetricTable& metrics, const std::vector<Participant>& participants,
-                  const StudyOptions& o) {
+res::Task analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& manifest,
+                       const MetricTable& metrics, const std::vector<Participant>& participants,
+                       const StudyOptions& o) {
   const std::size_t n = t.items.size();
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < n; ++i) index[t.items[i]] = i;
-  json words = json::object();
-  if (const auto w = o.task_words.find(t.task); w != o.task_words.end())
-    for (const auto& [k, v] : w->second) words[k] = v;
+  res::Task out;
+  if (const auto w = o.task_words.find(t.task); w != o.task_words.end()) out.words = w->second;
   RankingMatrix m(t.items);
   for (std::size_t k = 0; k < t.rankings.size(); ++k) {
     std::vector<std::vector<std::size_t>> groups;
@@ -94,58 +93,43 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
       throw RuntimeError("participant " + t.participants[k] + ", task " + t.task + ": " + e.what());
     }
   }
-  json out;
-  out["task"] = t.task;
-  out["items"] = t.items;
-  std::vector<std::string> labels, groups;
-  std::vector<bool> external;
+  out.task = t.task;
+  out.items = t.items;
   std::set<std::string> scenes;
   for (const auto& id : t.items) {
     const auto it = manifest.find(id);
-    labels.push_back(it != manifest.end() ? display_label(it->second) : id);
-    groups.push_back(it != manifest.end() ? it->second.group : "");
-    external.push_back(it != manifest.end() && it->second.external);
+    out.labels.push_back(it != manifest.end() ? display_label(it->second) : id);
+    out.groups.push_back(it != manifest.end() ? it->second.group : "");
+    out.external.push_back(it != manifest.end() && it->second.external);
     scenes.insert(it != manifest.end() ? it->second.scene : "");
   }
-  out["labels"] = labels;
   // The scene (motion) every item of the task shows, for the summary figure; else empty.
-  out["scene"] = scenes.size() == 1 ? *scenes.begin() : std::string();
-  out["words"] = words;  // the study's criterion and ranking ends (--study), else empty
-  out["groups"] = groups;
-  out["external"] = external;
-  out["judges"] = m.judges();
+  out.scene = scenes.size() == 1 ? *scenes.begin() : std::string();
+  out.judges = m.judges();
 
   // Concordance, merged and per presentation order (Table 10.1).
-  out["kendall_w"]["merged"] = w_of(m);
+  out.kendall_w = w_of(m);
   std::set<int> positions(t.positions.begin(), t.positions.end());
   for (int pos : positions) {
     std::vector<std::size_t> sel;
     for (std::size_t k = 0; k < t.positions.size(); ++k)
       if (t.positions[k] == pos) sel.push_back(k);
-    out["kendall_w"]["by_position"][std::to_string(pos)] = w_of(m.select_judges(sel));
+    out.kendall_w_by_position[std::to_string(pos)] = w_of(m.select_judges(sel));
   }
   if (n < 2) return out;
+  res::Scale& scale = out.scale.emplace();
 
-  const auto summary = summarize_items(m);
-  json items = json::array();
-  for (const auto& s : summary)
-    items.push_back({{"id", s.item},
-                     {"mean_rank", s.mean_rank},
-                     {"ranks", five_json(s.ranks)},
-                     {"frequency", s.frequency}});
-  out["item_summary"] = items;
+  for (const auto& s : summarize_items(m))
+    scale.item_summary.push_back({s.item, s.mean_rank, five_of(s.ranks), s.frequency});
 
   const auto thesis = thurstone_thesis(m);
-  out["thesis"] = {{"p", thesis.p}, {"z", thesis.z}, {"mean_rank", thesis.mean_rank}};
+  scale.thesis = {thesis.mean_rank, thesis.p, thesis.z};
   CaseVOptions cv;
   cv.bootstrap = o.bootstrap;
   cv.seed = o.seed;
   const auto c = thurstone_case_v(m, cv);
-  out["case_v"] = {{"scale", c.scale_jod},     {"ci_low", c.ci_low_jod},
-                   {"ci_high", c.ci_high_jod}, {"scale_z", c.scale_z},
-                   {"ci_low_z", c.ci_low_z},   {"ci_high_z", c.ci_high_z},
-                   {"units", "JOD"},           {"bootstrap", c.bootstrap},
-                   {"seed", c.seed},           {"prior_weight", cv.prior_weight}};
+  scale.case_v = {c.scale_jod, c.ci_low_jod, c.ci_high_jod, c.scale_z, c.ci_low_z,
+                  c.ci_high_z, "JOD",        c.bootstrap,   c.seed,    cv.prior_weight};
 
   // Plackett–Luce with ties beside Thurstone (its default prior keeps unanimous data finite).
   try {
@@ -165,32 +149,33 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
       pr.rankings.push_back(std::move(r));
     }
     const auto pl = plackett_luce(pr);
-    out["plackett_luce"] = {{"log_worth", pl.log_worth},
-                            {"tie", pl.tie},
-                            {"tie_orders", pl.tie_orders},
-                            {"loglik", pl.loglik},
-                            {"iterations", pl.iterations},
-                            {"qse", pl.qse},
-                            {"npseudo", PlackettLuceOptions{}.npseudo}};
-    if (!pl.warning.empty()) out["plackett_luce"]["warning"] = pl.warning;
+    auto& fit = scale.plackett_luce;
+    fit.log_worth = pl.log_worth;
+    fit.tie = pl.tie;
+    fit.tie_orders = pl.tie_orders;
+    fit.loglik = pl.loglik;
+    fit.iterations = pl.iterations;
+    fit.qse = pl.qse;
+    fit.npseudo = PlackettLuceOptions{}.npseudo;
+    if (!pl.warning.empty()) fit.warning = pl.warning;
   } catch (const RuntimeError& e) {
-    out["plackett_luce"] = {{"error", e.what()}};
+    scale.plackett_luce = {};
+    scale.plackett_luce.error = e.what();
   }
 
   // Normality of the proportions (Fig. 10.5 and its Shapiro–Wilk test).
   if (n >= 3) {
+    auto& sw = scale.shapiro_proportions.emplace();
     try {
-      const auto sw = shapiro_wilk(thesis.p);
-      out["shapiro_proportions"] = {{"W", sw.W}, {"p", sw.p}};
+      const auto r = shapiro_wilk(thesis.p);
+      sw.W = r.W;
+      sw.p = r.p;
     } catch (const RuntimeError& e) {
-      out["shapiro_proportions"] = {{"error", e.what()}};
+      sw.error = e.what();
     }
   }
   const auto qq = normal_qq(thesis.p);
-  out["qq"] = {{"theoretical", qq.theoretical},
-               {"sample", qq.sample},
-               {"slope", qq.line_slope},
-               {"intercept", qq.line_intercept}};
+  scale.qq = {qq.theoretical, qq.sample, qq.line_slope, qq.line_intercept};
 
   // All pairs with both tests; the chosen one draws the groups along the thesis scale.
   PairwiseOptions po;
@@ -205,28 +190,20 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
   std::stable_sort(order.begin(), order.end(),
                    [&](auto a, auto b) { return thesis.mean_rank[a] < thesis.mean_rank[b]; });
   const auto& chosen = o.pair_test == PairTest::rank_sum ? rank_sum : signed_rank;
-  json scale_order = json::array();
-  for (auto i : order) scale_order.push_back(t.items[i]);
-  json gr = json::array();
+  for (auto i : order) scale.scale_order.push_back(t.items[i]);
   for (const auto& g : similarity_groups(order, chosen, n)) {
-    json ids = json::array();
+    auto& ids = scale.similarity_groups.emplace_back();
     for (auto i : g) ids.push_back(t.items[i]);
-    gr.push_back(ids);
   }
-  out["pairwise"] = {
-      {"groups_test", o.pair_test == PairTest::rank_sum ? "rank-sum" : "signed-rank"},
-      {"holm", o.holm},
-      {"alpha", o.alpha},
-      {"rank_sum", pairwise_json(rank_sum, t.items)},
-      {"signed_rank", pairwise_json(signed_rank, t.items)}};
-  out["scale_order"] = scale_order;
-  out["similarity_groups"] = gr;
+  scale.pairwise = {o.pair_test == PairTest::rank_sum ? "rank-sum" : "signed-rank", o.holm, o.alpha,
+                    pairs_of(rank_sum, t.items), pairs_of(signed_rank, t.items)};
 
   // Post-hoc power: the share of simulated studies like this one (its own Case V fit as the
   // truth, its tie pattern, its number of judges, the test and correction that drew its groups)
   // that separate each adjacent pair of the fit. Optimistic: the fit's differences are taken as
   // true; it says how sure the groups could be, not whether an effect exists.
   if (o.power_simulations > 0 && m.judges() >= 2) {
+    auto& power = scale.post_hoc_power.emplace();
     try {
       const PlanDesign design = design_from_pilot(m);
       PlanOptions po2;
@@ -237,46 +214,37 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
       po2.holm = o.holm;
       po2.alpha = o.alpha;
       const Plan plan = plan_study(design, po2);
-      json pairs = json::array();
+      power.kind = "post hoc, from this study's own fit";
+      power.simulations = o.power_simulations;
+      power.judges = m.judges();
       for (std::size_t k = 0; k + 1 < plan.order.size(); ++k)
-        pairs.push_back({t.items[plan.order[k]], t.items[plan.order[k + 1]]});
+        power.pairs.push_back({t.items[plan.order[k]], t.items[plan.order[k + 1]]});
       const auto& row = plan.rows.front();
-      json separated = json::array();
       for (std::size_t k = 0; k < row.separated.size(); ++k)
-        separated.push_back(row.separated[k] -
-                            (std::isfinite(row.reversed[k]) ? row.reversed[k] : 0.0));
-      out["post_hoc_power"] = {{"kind", "post hoc, from this study's own fit"},
-                               {"simulations", o.power_simulations},
-                               {"judges", m.judges()},
-                               {"pairs", pairs},
-                               {"separated", separated},
-                               {"all_adjacent", row.all_adjacent},
-                               {"mean_W", row.mean_W}};
+        power.separated.push_back(row.separated[k] -
+                                  (std::isfinite(row.reversed[k]) ? row.reversed[k] : 0.0));
+      power.all_adjacent = row.all_adjacent;
+      power.mean_W = row.mean_W;
     } catch (const RuntimeError& e) {
-      out["post_hoc_power"] = {{"error", e.what()}};
+      power = {};
+      power.error = e.what();
     }
   }
 
   // Durations per presentation order and the order effect (Fig. 10.3).
-  json dur = json::object();
+  auto& dur = scale.durations;
   std::map<int, std::vector<double>> by_pos;
   for (std::size_t k = 0; k < t.durations_s.size(); ++k)
     if (std::isfinite(t.durations_s[k])) by_pos[t.positions[k]].push_back(t.durations_s[k]);
   for (const auto& [pos, v] : by_pos) {
     const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-    dur["by_position"][std::to_string(pos)] = {
-        {"n", v.size()}, {"mean_s", mean}, {"seconds", five_json(five_number(v))}, {"values", v}};
+    dur.by_position[std::to_string(pos)] = {v.size(), mean, five_of(five_number(v)), v};
   }
   if (by_pos.size() >= 2) {
     const auto first = by_pos.begin(), second = std::next(first);
     const auto r = mann_whitney_u(first->second, second->second);
-    dur["order_test"] = {{"positions", {first->first, second->first}},
-                         {"U", r.statistic},
-                         {"p", r.p},
-                         {"method", r.method},
-                         {"test", "mann-whitney"}};
+    dur.order_test = {{first->first, second->first}, r.statistic, r.p, r.method, "mann-whitney"};
   }
-  out["durations"] = dur;
 
   // Criteria (Fig. 10.6): per item the share of answers that checked each criterion.
   std::set<std::string> names;
@@ -292,29 +260,26 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
       }
     }
   if (!names.empty()) {
-    json crit;
-    crit["names"] = std::vector<std::string>(names.begin(), names.end());
+    auto& crit = scale.criteria.emplace();
+    crit.names.assign(names.begin(), names.end());
     double total_answers = 0;
     std::map<std::string, double> total_checked;
     for (const auto& id : t.items) {
-      json row = json::object();
+      auto& row = crit.per_item[id];
       for (const auto& name : names) {
         const double a = answers.count(id) ? answers[id] : 0;
         const double k = checked[id].count(name) ? checked[id][name] : 0;
-        row[name] = a > 0 ? json(k / a) : json();  // null: nobody gave criteria for it
+        row[name] = a > 0 ? std::optional(k / a) : std::nullopt;  // nobody gave criteria for it
         total_checked[name] += k;
       }
       total_answers += answers.count(id) ? answers[id] : 0;
-      crit["per_item"][id] = row;
     }
     for (const auto& name : names)
-      crit["overall"][name] = total_answers > 0 ? total_checked[name] / total_answers : 0.0;
-    crit["answers"] = total_answers;
-    out["criteria"] = crit;
+      crit.overall[name] = total_answers > 0 ? total_checked[name] / total_answers : 0.0;
+    crit.answers = total_answers;
   }
 
   // Correlation of each metric with the z-scores (Table 10.3, Fig. 10.8).
-  json cors = json::array();
   for (std::size_t k = 0; k < metrics.names.size(); ++k) {
     std::vector<double> x, y;
     std::vector<std::string> ids, non_finite;
@@ -331,27 +296,26 @@ json analyze_task(const TaskData& t, const std::map<std::string, ManifestItem>& 
     }
     if (x.size() < 3) continue;
     const auto r = pearson(x, y);
-    json cj = {{"metric", metrics.names[k]},
-               {"n", x.size()},
-               {"r", r.r},
-               {"p", r.p},
-               {"slope", r.slope},
-               {"intercept", r.intercept},
-               {"r2", r.r2},
-               {"items", ids},
-               {"x", x},
-               {"z", y}};
     // The thesis draws Fig. 10.8 as the regression of the metric on z (z on the x axis).
     const auto inv = pearson(y, x);
-    cj["metric_on_z"] = {{"slope", inv.slope}, {"intercept", inv.intercept}};
+    auto& cj = scale.correlations.emplace_back(res::Correlation{metrics.names[k],
+                                                                x.size(),
+                                                                r.r,
+                                                                r.p,
+                                                                r.slope,
+                                                                r.intercept,
+                                                                r.r2,
+                                                                ids,
+                                                                x,
+                                                                y,
+                                                                {inv.slope, inv.intercept},
+                                                                std::nullopt});
     std::string warning = r.warning;
     if (!non_finite.empty())
       warning += (warning.empty() ? "" : "; ") + std::to_string(non_finite.size()) +
                  " item(s) with an infinite value left out (e.g. '" + non_finite.front() + "')";
-    if (!warning.empty()) cj["warning"] = warning;
-    cors.push_back(cj);
+    if (!warning.empty()) cj.warning = warning;
   }
-  out["correlations"] = cors;
   return out;
 }
 
@@ -457,9 +421,9 @@ StudyDefinition read_study(const std::string& study_json) {
   return def;
 }
 
-json analyze_study(const std::vector<Participant>& participants,
-                   const std::map<std::string, ManifestItem>& manifest, const MetricTable& metrics,
-                   const StudyOptions& o) {
+formats::results::Document analyze_study(const std::vector<Participant>& participants,
+                                         const std::map<std::string, ManifestItem>& manifest,
+                                         const MetricTable& metrics, const StudyOptions& o) {
   std::vector<const Participant*> included;
   std::map<std::string, std::size_t> by_status;
   std::size_t failed_catch = 0;
@@ -499,50 +463,41 @@ json analyze_study(const std::vector<Participant>& participants,
   }
   std::vector<Participant> kept;
   for (const auto* p : included) kept.push_back(*p);
-  json out;
-  out["format"] = "percept-analysis/1";
+  res::Document out;
   std::set<std::string> study_ids;
   std::size_t simulated = 0;
   for (const auto& p : participants) {
     if (!p.study_id.empty()) study_ids.insert(p.study_id);
     simulated += p.recruitment.count("SIMULATED_OBSERVER");
   }
-  out["study_ids"] = std::vector<std::string>(study_ids.begin(), study_ids.end());
-  out["participants"] = {{"total", participants.size()},
-                         {"included", included.size()},
-                         {"by_status", by_status},
-                         {"failed_catch", failed_catch},
-                         {"simulated", simulated}};
-  out["options"] = {{"alpha", o.alpha},
-                    {"holm", o.holm},
-                    {"groups_test", o.pair_test == PairTest::rank_sum ? "rank-sum" : "signed-rank"},
-                    {"bootstrap", o.bootstrap},
-                    {"seed", o.seed},
-                    {"all_participants", o.all_participants},
-                    {"power_simulations", o.power_simulations},
-                    {"task_order", o.task_order.empty() ? "alphabetical" : "study"}};
-  out["metrics"] = metrics.names;
-  out["tasks"] = json::array();
+  out.study_ids.assign(study_ids.begin(), study_ids.end());
+  out.participants = {participants.size(), included.size(), by_status, failed_catch, simulated};
+  out.options = {o.alpha,
+                 o.holm,
+                 o.pair_test == PairTest::rank_sum ? "rank-sum" : "signed-rank",
+                 o.bootstrap,
+                 o.seed,
+                 o.all_participants,
+                 o.power_simulations,
+                 o.task_order.empty() ? "alphabetical" : "study"};
+  out.metrics = metrics.names;
   for (const auto& name : task_order) {
     auto& d = tasks[name];
     std::set<std::string> ids;
     for (const auto& r : d.rankings)
       for (const auto& g : r) ids.insert(g.begin(), g.end());
     d.items.assign(ids.begin(), ids.end());
-    out["tasks"].push_back(analyze_task(d, manifest, metrics, kept, o));
+    out.tasks.push_back(analyze_task(d, manifest, metrics, kept, o));
   }
   // The methods rendered outside Percept (by group, with their label), for the report.
   std::map<std::string, std::string> external;
-  for (const auto& t : out["tasks"])
-    for (std::size_t i = 0; i < t["items"].size(); ++i)
-      if (t["external"][i].get<bool>())
-        external.emplace(t["groups"][i].get<std::string>(), t["labels"][i].get<std::string>());
-  out["external_methods"] = json::array();
-  for (const auto& [group, label] : external)
-    out["external_methods"].push_back({{"group", group}, {"label", label}});
+  for (const auto& t : out.tasks)
+    for (std::size_t i = 0; i < t.items.size(); ++i)
+      if (t.external[i]) external.emplace(t.groups[i], t.labels[i]);
+  for (const auto& [group, label] : external) out.external_methods.push_back({group, label});
   // The forced-choice kind's hook (forced_choice.hpp): present only when the study has some.
   const json choices = forced_choice_summary(included);
-  if (!choices["tasks"].empty()) out["forced_choice"] = choices;
+  if (!choices["tasks"].empty()) out.kind_blocks["forced_choice"] = choices;
   return out;
 }
 

@@ -166,15 +166,16 @@ int main(int argc, char** argv) {
           participants.begin() + static_cast<std::ptrdiff_t>(s),
           participants.begin() + static_cast<std::ptrdiff_t>(s + observers));
       const auto res = percept::analysis::analyze_study(panel, manifest, {}, so);
-      for (const auto& t : res["tasks"]) {
-        const std::string task = t["task"].get<std::string>();
+      for (const auto& t : res.tasks) {
+        const std::string& task = t.task;
+        const auto& scale = t.scale.value();
         std::vector<double> mu, z, cv;
-        for (std::size_t i = 0; i < t["items"].size(); ++i) {
-          mu.push_back(models.at(task).latent.at(t["items"][i].get<std::string>()));
-          z.push_back(t["thesis"]["z"][i].get<double>());
-          cv.push_back(t["case_v"]["scale_z"][i].get<double>());
+        for (std::size_t i = 0; i < t.items.size(); ++i) {
+          mu.push_back(models.at(task).latent.at(t.items[i]));
+          z.push_back(scale.thesis.z[i]);
+          cv.push_back(scale.case_v.scale_z[i]);
         }
-        w[task].push_back(t["kendall_w"]["merged"]["W"].get<double>());
+        w[task].push_back(t.kendall_w.error ? std::nan("") : t.kendall_w.W);
         r_z[task].push_back(percept::analysis::pearson(mu, z).r);
         r_cv[task].push_back(percept::analysis::pearson(mu, cv).r);
       }

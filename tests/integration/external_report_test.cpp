@@ -55,14 +55,14 @@ TEST(ExternalReport, NamesTheExternalMethodsAndRanksThem) {
     p.trials.push_back(t);
     participants.push_back(p);
   }
-  const json r = pa::analyze_study(participants, manifest, {}, {});
-  ASSERT_EQ(r["external_methods"].size(), 1u);
-  EXPECT_EQ(r["external_methods"][0]["group"], "mine");
-  EXPECT_EQ(r["external_methods"][0]["label"], "My method");
-  const json& task = r["tasks"][0];
-  ASSERT_EQ(task["items"].size(), 3u);
+  const auto r = pa::analyze_study(participants, manifest, {}, {});
+  ASSERT_EQ(r.external_methods.size(), 1u);
+  EXPECT_EQ(r.external_methods[0].group, "mine");
+  EXPECT_EQ(r.external_methods[0].label, "My method");
+  const auto& task = r.tasks.at(0);
+  ASSERT_EQ(task.items.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i)
-    EXPECT_EQ(task["external"][i].get<bool>(), task["items"][i] == "ball-mine") << i;
+    EXPECT_EQ(task.external[i], task.items[i] == "ball-mine") << i;
   pa::write_study_outputs(r, (dir / "analysis").string());
   std::ifstream in(dir / "analysis" / "report.html");
   const std::string html{std::istreambuf_iterator<char>(in), {}};
@@ -84,8 +84,8 @@ TEST(ExternalReport, NoExternalMethodNoNote) {
     t.ranking = {{"a"}, {"b"}};
     p.trials.push_back(t);
   }
-  const json r = pa::analyze_study(participants, manifest, {}, {});
-  EXPECT_TRUE(r["external_methods"].empty());
+  const auto r = pa::analyze_study(participants, manifest, {}, {});
+  EXPECT_TRUE(r.external_methods.empty());
   EXPECT_EQ(pa::render_report_html(r).find("External methods"), std::string::npos);
 }
 

@@ -12,9 +12,10 @@
 namespace percept::sim {
 namespace {
 
-std::size_t rejections(const nlohmann::json& pairs, double alpha, bool holm) {
+std::size_t rejections(const std::vector<formats::results::PairTest>& pairs, double alpha,
+                       bool holm) {
   std::vector<double> p;
-  for (const auto& c : pairs) p.push_back(c["p"].get<double>());
+  for (const auto& c : pairs) p.push_back(c.p);
   if (holm) p = analysis::holm_adjust(p);
   return static_cast<std::size_t>(
       std::count_if(p.begin(), p.end(), [&](double v) { return v < alpha; }));
@@ -50,10 +51,10 @@ std::vector<PanelResult> analyse_panels(
         participants.begin() + static_cast<std::ptrdiff_t>(start + panel_size));
     const auto results = analysis::analyze_study(panel, manifest, {}, options);
     PanelResult r;
-    for (const auto& t : results["tasks"]) {
-      const std::string task = t["task"].get<std::string>();
-      const auto& sr = t["pairwise"]["signed_rank"];
-      const auto& rs = t["pairwise"]["rank_sum"];
+    for (const auto& t : results.tasks) {
+      const std::string& task = t.task;
+      const auto& sr = t.scale.value().pairwise.signed_rank;
+      const auto& rs = t.scale.value().pairwise.rank_sum;
       PairCounts c;
       c.pairs = sr.size();
       c.signed_rank = rejections(sr, alpha, false);
@@ -61,7 +62,7 @@ std::vector<PanelResult> analyse_panels(
       c.signed_rank_holm = rejections(sr, alpha, true);
       c.rank_sum_holm = rejections(rs, alpha, true);
       r.tasks[task] = c;
-      r.W[task] = t["kendall_w"]["merged"]["W"].get<double>();
+      r.W[task] = t.kendall_w.error ? std::nan("") : t.kendall_w.W;
     }
     out.push_back(std::move(r));
   }

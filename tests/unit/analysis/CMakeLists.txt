@@ -32,3 +32,9 @@ add_dependencies(analysis_chapter11_report_test percept)
 # The forced-choice analysis hook (binomial test vs scipy, counts, Case V).
 percept_add_test(analysis_forced_choice_test LABELS unit SOURCES forced_choice_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
+# The results schema: analyze's outputs byte-identical to the goldens, and the report and tables
+# rendered from results read back from results.json (tests/fixtures/analysis/results).
+percept_add_test(analysis_results_golden_test LABELS integration SOURCES results_golden_test.cpp)
+add_dependencies(analysis_results_golden_test percept)
+percept_add_test(analysis_results_report_test LABELS unit SOURCES results_report_test.cpp
+                 LIBS percept_analysis nlohmann_json::nlohmann_json)

@@ -105,17 +105,18 @@ TEST(DashboardAgreement, DashboardAndReportGiveTheSameWOnTheSameCompletedPartici
       o.power_simulations = 0;
       return o;
     }());
-    EXPECT_EQ(results["participants"]["included"], 14);
+    EXPECT_EQ(results.participants.included, 14u);
     EXPECT_EQ(summary["completed_failed_catch"], 1);
     for (const auto& t : summary["tasks"]) {
-      const nlohmann::json* report = nullptr;
-      for (const auto& r : results["tasks"])
-        if (r["task"] == t["task"]) report = &r;
+      const percept::formats::results::Task* report = nullptr;
+      for (const auto& r : results.tasks)
+        if (r.task == t["task"]) report = &r;
       ASSERT_NE(report, nullptr) << t["task"];
-      const auto& merged = (*report)["kendall_w"]["merged"];
+      const auto& merged = report->kendall_w;
       ASSERT_TRUE(t["completed"].contains("W")) << t;
-      EXPECT_EQ(t["completed"]["W"].get<double>(), merged["W"].get<double>()) << t["task"];
-      EXPECT_EQ(t["completed"]["m"], merged["m"]);
+      ASSERT_FALSE(merged.error) << t["task"];
+      EXPECT_EQ(t["completed"]["W"].get<double>(), merged.W) << t["task"];
+      EXPECT_EQ(t["completed"]["m"], merged.m);
       EXPECT_EQ(t["completed"]["m"], 14);
       EXPECT_EQ(t["completed"]["counted"], "completed, no failed catch trial");
       // Live: the completed ones, the one who failed the catch trial, and the active ones who
@@ -123,15 +124,18 @@ TEST(DashboardAgreement, DashboardAndReportGiveTheSameWOnTheSameCompletedPartici
       EXPECT_EQ(t["kendall_w"]["counted"], "active and completed");
       EXPECT_GT(t["kendall_w"]["m"].get<std::size_t>(), 14u);
       EXPECT_LE(t["kendall_w"]["m"].get<std::size_t>(), 15 + active);
-      EXPECT_NE(t["kendall_w"]["W"].get<double>(), merged["W"].get<double>());
+      EXPECT_NE(t["kendall_w"]["W"].get<double>(), merged.W);
       EXPECT_EQ(t["direction"]["positive_z"], "ranked first");
       EXPECT_EQ(t["direction"]["first"], "most coherent");
       // The same z-scores as the report on the completed set.
       for (std::size_t i = 0; i < t["completed"]["z_scores"].size(); ++i) {
         const auto& z = t["completed"]["z_scores"][i];
-        const auto& items = (*report)["items"];
-        const auto at = std::find(items.begin(), items.end(), z["item"]) - items.begin();
-        EXPECT_NEAR(z["z"].get<double>(), (*report)["thesis"]["z"][at].get<double>(), 1e-12);
+        const auto& items = report->items;
+        const auto at =
+            std::find(items.begin(), items.end(), z["item"].get<std::string>()) - items.begin();
+        ASSERT_LT(at, static_cast<std::ptrdiff_t>(items.size())) << z["item"];
+        EXPECT_NEAR(z["z"].get<double>(),
+                    report->scale.value().thesis.z[static_cast<std::size_t>(at)], 1e-12);
       }
     }
   }

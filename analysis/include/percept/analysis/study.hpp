@@ -1,16 +1,15 @@
 #pragma once
 // Study-level analysis (`percept analyze`): per task, the statistics of thesis chapters 10-11
-// gathered into one JSON document ("percept-analysis/1"), then written as results.json, CSV
-// tables and report.html with SVG figures.
+// gathered into one results document (formats/results.hpp, "percept-analysis/1"), then written
+// as results.json, CSV tables and report.html with SVG figures.
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "percept/analysis/pairwise.hpp"
 #include "percept/analysis/responses.hpp"
+#include "percept/formats/results.hpp"
 
 namespace percept::analysis {
 
@@ -54,14 +53,15 @@ StudyDefinition read_study(const std::string& study_json);
 // name of that method ("NPR Gabor").
 std::string display_label(const ManifestItem& item);
 
-nlohmann::json analyze_study(const std::vector<Participant>& participants,
-                             const std::map<std::string, ManifestItem>& manifest,
-                             const MetricTable& metrics, const StudyOptions& options);
+formats::results::Document analyze_study(const std::vector<Participant>& participants,
+                                         const std::map<std::string, ManifestItem>& manifest,
+                                         const MetricTable& metrics, const StudyOptions& options);
 
 // Writes results.json, the CSV tables and report.html into `dir` (created if needed); returns
 // the paths written.
-std::vector<std::string> write_study_outputs(const nlohmann::json& results, const std::string& dir);
+std::vector<std::string> write_study_outputs(const formats::results::Document& results,
+                                             const std::string& dir);
 // The report alone (self-contained HTML with inline SVG).
-std::string render_report_html(const nlohmann::json& results);
+std::string render_report_html(const formats::results::Document& results);
 
 }  // namespace percept::analysis
