@@ -34,6 +34,11 @@ class JsonReader {
     if (it == o.end()) child(key).fail("is missing");
     return child(key, *it);
   }
+  JsonReader at(std::size_t i) const {
+    if (!value_->is_array()) fail("must be an array, not " + type());
+    if (i >= value_->size()) child(i, *value_).fail("is missing");
+    return child(i, (*value_)[i]);
+  }
   std::optional<JsonReader> find(const char* key) const {
     const auto& o = object();
     const auto it = o.find(key);

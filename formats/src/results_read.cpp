@@ -170,6 +170,41 @@ Correlation read_correlation(const JsonReader& r) {
   return c;
 }
 
+// An array that the report indexes alongside another: `size` entries (`what` says which).
+void expect_size(const JsonReader& r, std::size_t size, const std::string& what) {
+  if (r.value().size() != size)
+    r.fail("must hold one entry per " + what + " (" + std::to_string(size) + ")");
+}
+
+// The per-item arrays of a task's scale hold one entry per item (the intervals none without
+// bootstrap), a correlation's arrays one per value, a criteria table every item and criterion:
+// the report indexes them so, and a document from another writer must not make it read past an
+// end.
+void check_sizes(const JsonReader& r, const Task& t) {
+  const std::size_t n = t.items.size();
+  const Scale& s = *t.scale;
+  expect_size(r["item_summary"], n, "item");
+  for (const char* key : {"mean_rank", "p", "z"}) expect_size(r["thesis"][key], n, "item");
+  for (const char* key : {"scale", "scale_z"}) expect_size(r["case_v"][key], n, "item");
+  const std::size_t ci = s.case_v.ci_low.empty() ? 0 : n;
+  for (const char* key : {"ci_low", "ci_high", "ci_low_z", "ci_high_z"})
+    expect_size(r["case_v"][key], ci, ci ? "item" : "item or none");
+  if (!s.plackett_luce.error)
+    for (const char* key : {"log_worth", "qse"}) expect_size(r["plackett_luce"][key], n, "item");
+  for (const char* key : {"theoretical", "sample"}) expect_size(r["qq"][key], n, "item");
+  if (s.post_hoc_power && !s.post_hoc_power->error)
+    expect_size(r["post_hoc_power"]["separated"], s.post_hoc_power->pairs.size(), "pair");
+  for (std::size_t k = 0; k < s.correlations.size(); ++k) {
+    const JsonReader c = r["correlations"].at(k);
+    for (const char* key : {"items", "z"}) expect_size(c[key], s.correlations[k].x.size(), "x");
+  }
+  if (s.criteria)  // operator[] fails naming the path of a missing item or criterion
+    for (const auto& name : s.criteria->names) {
+      for (const auto& id : t.items) (void)r["criteria"]["per_item"][id.c_str()][name.c_str()];
+      (void)r["criteria"]["overall"][name.c_str()];
+    }
+}
+
 Scale read_scale(const JsonReader& r) {
   Scale s;
   s.item_summary = r["item_summary"].array([](const JsonReader& e) {
@@ -216,7 +251,10 @@ Task read_task(const JsonReader& r) {
       t.kendall_w_by_position[pos] = read_concordance(v);
     });
   // The writer writes the scale's blocks together, for tasks of two items or more.
-  if (r.has("thesis")) t.scale = read_scale(r);
+  if (r.has("thesis")) {
+    t.scale = read_scale(r);
+    check_sizes(r, t);
+  }
   return t;
 }
 

@@ -114,6 +114,32 @@ TEST(ResultsSchema, WrongTypeNamesThePath) {
   EXPECT_EQ(error_of(doc), "results.json: /forced_choice must be an object, not the number 3");
 }
 
+// What the report indexes by item must hold an entry per item: a shorter array from another
+// writer is an error naming it, not a read past its end.
+TEST(ResultsSchema, ArraysTheReportIndexesMustFit) {
+  json doc = json::parse(golden_text("edge"));
+  doc["tasks"][1]["thesis"]["z"].erase(3);
+  EXPECT_EQ(error_of(doc), "results.json: /tasks/1/thesis/z must hold one entry per item (4)");
+  doc = json::parse(golden_text("edge"));
+  doc["tasks"][1]["case_v"]["ci_high_z"].erase(0);
+  EXPECT_EQ(error_of(doc),
+            "results.json: /tasks/1/case_v/ci_high_z must hold one entry per item (4)");
+  doc = json::parse(golden_text("edge_options"));  // no bootstrap: no intervals
+  doc["tasks"][0]["case_v"]["ci_low"] = {0.1, 0.2, 0.3, 0.4};
+  EXPECT_EQ(error_of(doc),
+            "results.json: /tasks/0/case_v/ci_high must hold one entry per item (4)");
+  doc = json::parse(golden_text("edge"));
+  doc["tasks"][1]["correlations"][0]["z"].erase(0);
+  EXPECT_EQ(error_of(doc), "results.json: /tasks/1/correlations/0/z must hold one entry per x (4)");
+  doc = json::parse(golden_text("edge"));
+  doc["tasks"][1]["criteria"]["per_item"]["a2"].erase("sharpness");
+  EXPECT_EQ(error_of(doc), "results.json: /tasks/1/criteria/per_item/a2/sharpness is missing");
+  doc = json::parse(golden_text("edge"));
+  doc["tasks"][1]["post_hoc_power"]["separated"].push_back(0.5);
+  EXPECT_EQ(error_of(doc),
+            "results.json: /tasks/1/post_hoc_power/separated must hold one entry per pair (3)");
+}
+
 TEST(ResultsSchema, OtherFormatIsRefused) {
   json doc = json::parse(golden_text("chapter10"));
   doc["format"] = "percept-analysis/0";
