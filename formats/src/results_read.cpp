@@ -177,9 +177,9 @@ void expect_size(const JsonReader& r, std::size_t size, const std::string& what)
 }
 
 // The per-item arrays of a task's scale hold one entry per item (the intervals none without
-// bootstrap), a correlation's arrays one per value, a criteria table every item and criterion:
-// the report indexes them so, and a document from another writer must not make it read past an
-// end.
+// bootstrap), a correlation's arrays one per value, a criteria table every item and criterion,
+// and the ids it lists are the task's items: the report indexes and looks them up so, and a
+// document from another writer must not make it read past an end.
 void check_sizes(const JsonReader& r, const Task& t) {
   const std::size_t n = t.items.size();
   const Scale& s = *t.scale;
@@ -198,6 +198,20 @@ void check_sizes(const JsonReader& r, const Task& t) {
     const JsonReader c = r["correlations"].at(k);
     for (const char* key : {"items", "z"}) expect_size(c[key], s.correlations[k].x.size(), "x");
   }
+  // Item ids the report looks up among the task's items.
+  const std::set<std::string> ids(t.items.begin(), t.items.end());
+  const auto known = [&](const JsonReader& list) {
+    list.array([&](const JsonReader& e) {
+      if (!ids.count(e.string())) e.fail("is not one of the task's items ('" + e.string() + "')");
+      return 0;
+    });
+  };
+  known(r["scale_order"]);
+  for (std::size_t g = 0; g < s.similarity_groups.size(); ++g) known(r["similarity_groups"].at(g));
+  if (s.post_hoc_power && !s.post_hoc_power->error)
+    for (std::size_t k = 0; k < s.post_hoc_power->pairs.size(); ++k)
+      known(r["post_hoc_power"]["pairs"].at(k));
+  for (std::size_t k = 0; k < s.correlations.size(); ++k) known(r["correlations"].at(k)["items"]);
   if (s.criteria)  // operator[] fails naming the path of a missing item or criterion
     for (const auto& name : s.criteria->names) {
       for (const auto& id : t.items) (void)r["criteria"]["per_item"][id.c_str()][name.c_str()];

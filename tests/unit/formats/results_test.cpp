@@ -140,6 +140,17 @@ TEST(ResultsSchema, ArraysTheReportIndexesMustFit) {
             "results.json: /tasks/1/post_hoc_power/separated must hold one entry per pair (3)");
 }
 
+TEST(ResultsSchema, ItemIdsMustBeTheTasks) {
+  json doc = json::parse(golden_text("chapter10"));
+  doc["tasks"][0]["scale_order"][2] = "S9-none";
+  EXPECT_EQ(error_of(doc),
+            "results.json: /tasks/0/scale_order/2 is not one of the task's items ('S9-none')");
+  doc = json::parse(golden_text("edge"));
+  doc["tasks"][1]["similarity_groups"][0][0] = "b1";
+  EXPECT_EQ(error_of(doc),
+            "results.json: /tasks/1/similarity_groups/0/0 is not one of the task's items ('b1')");
+}
+
 TEST(ResultsSchema, OtherFormatIsRefused) {
   json doc = json::parse(golden_text("chapter10"));
   doc["format"] = "percept-analysis/0";
