@@ -27,6 +27,8 @@ foreach(entry ${percept_parts})
   add_dependencies(percept ${program})  # building `percept` builds every verb
   list(APPEND percept_part_programs ${program})
 endforeach()
+# The PostgreSQL store module (percept-store-postgresql.so) takes its percept symbols from here.
+set_target_properties(percept-server PROPERTIES ENABLE_EXPORTS ON)
 
 # `cmake --install build/release [--prefix DIR]`: the binary, its part executables and modules
 # (libexec/percept), the participant pages and dashboard (found by `percept serve` in

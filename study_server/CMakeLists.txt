@@ -1,4 +1,5 @@
-# libpercept_server: Study server (HTTP, storage behind store.hpp: SQLite built in, PostgreSQL).
+# libpercept_server: Study server (HTTP, storage behind store.hpp: SQLite built in, PostgreSQL in
+# a dlopen'ed module).
 # The task kinds are the files of src/study/kinds (one per kind, listed in its registry.cpp).
 file(GLOB PERCEPT_TASK_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/study/kinds/*.cpp)
 add_library(percept_server
@@ -9,8 +10,6 @@ add_library(percept_server
   src/study/assignment.cpp
   src/storage/store.cpp
   src/storage/sqlite_store.cpp
-  src/storage/postgres_connection.cpp
-  src/storage/postgres_store.cpp
   src/admin/crypto.cpp
   src/http/message.cpp
   src/http/static_files.cpp
@@ -31,9 +30,32 @@ target_compile_definitions(percept_server PRIVATE
   BOOST_BEAST_USE_STD_STRING_VIEW)
 target_link_libraries(percept_server
   PUBLIC percept_core percept_formats
-  PRIVATE percept_analysis percept_warnings Boost::headers SQLite::SQLite3 PkgConfig::LIBPQ
-          OpenSSL::Crypto
+  PRIVATE percept_analysis percept_warnings Boost::headers SQLite::SQLite3 OpenSSL::Crypto
           Threads::Threads)
+
+# The PostgreSQL store, percept-store-postgresql.so beside the executables (build/release/cli;
+# installed in libexec/percept): open_store dlopens it for a postgresql:// location, so that
+# percept-server links no libpq. It links no percept library: its percept symbols resolve to
+# those of the executable that loads it (ENABLE_EXPORTS there), so there is one scheme registry.
+set(PERCEPT_POSTGRES_STORE_SOURCES src/storage/postgresql/postgres_store.cpp
+    src/storage/postgresql/postgres_connection.cpp)
+add_library(percept_store_postgresql MODULE ${PERCEPT_POSTGRES_STORE_SOURCES}
+            src/storage/postgresql/module.cpp)
+target_include_directories(percept_store_postgresql PRIVATE
+  $<TARGET_PROPERTY:percept_server,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:percept_core,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(percept_store_postgresql PRIVATE PkgConfig::LIBPQ
+                      nlohmann_json::nlohmann_json Threads::Threads percept_warnings)
+set_target_properties(percept_store_postgresql PROPERTIES PREFIX "" OUTPUT_NAME
+                      percept-store-postgresql LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/cli
+                      CXX_VISIBILITY_PRESET hidden)
+add_dependencies(percept_server percept_store_postgresql)  # whatever serves finds it built
+install(TARGETS percept_store_postgresql LIBRARY DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/percept)
+# The tests of the store itself use its classes directly: the same sources, linked in.
+add_library(percept_store_postgresql_linked STATIC ${PERCEPT_POSTGRES_STORE_SOURCES})
+target_include_directories(percept_store_postgresql_linked PUBLIC src/storage/postgresql)
+target_link_libraries(percept_store_postgresql_linked PUBLIC percept_server PkgConfig::LIBPQ
+                      PRIVATE percept_warnings)
 
 # The request-validation fuzzer (libFuzzer): only with clang and -DPERCEPT_BUILD_FUZZERS=ON,
 # never in CI. The validation source is compiled into it so that libFuzzer sees its coverage.

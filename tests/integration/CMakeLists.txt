@@ -22,7 +22,8 @@ add_test(NAME build_layout
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/build_layout
           -P ${CMAKE_CURRENT_SOURCE_DIR}/build_layout_check.cmake)
 set_tests_properties(build_layout PROPERTIES LABELS integration TIMEOUT 120)
-# Which shared libraries --version, `stats kendall-w` and `metric psnr` map (LD_DEBUG=files).
+# Which shared libraries --version, `stats kendall-w`, `metric psnr`, `serve` and `export` map
+# (LD_DEBUG=files).
 percept_add_test(startup_libraries_test LABELS integration
   SOURCES startup_libraries_test.cpp
-  LIBS PNG::PNG)
+  LIBS PNG::PNG percept_server)

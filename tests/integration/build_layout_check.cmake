@@ -16,7 +16,8 @@ foreach(file bin/percept share/percept/web/index.html share/percept/web/app.js
              libexec/percept/percept-render libexec/percept/percept-metrics
              libexec/percept/percept-metrics-temporal libexec/percept/percept-analysis
              libexec/percept/percept-server libexec/percept/percept-study
-             libexec/percept/percept-metrics-dft.so libexec/percept/percept-metrics-oiio.so)
+             libexec/percept/percept-metrics-dft.so libexec/percept/percept-metrics-oiio.so
+             libexec/percept/percept-store-postgresql.so)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "cmake --install did not install ${file}")
   endif()
@@ -34,6 +35,12 @@ foreach(args "stats;kendall-w;${WORK_DIR}/ranks.csv;--json" "metric;temporal;--h
     message(FATAL_ERROR "the installed percept ${args} failed (${rc}): ${out}${err}")
   endif()
 endforeach()
+# The PostgreSQL store module loads from libexec/percept and tries to connect (nothing on port 1).
+execute_process(COMMAND ${prefix}/bin/percept export --db postgresql://percept@127.0.0.1:1/x
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "cannot connect to PostgreSQL")
+  message(FATAL_ERROR "the installed percept export --db postgresql://… failed (${rc}): ${err}")
+endif()
 
 execute_process(
   COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/no-tests -G Ninja

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <mutex>
 
+#include "percept/core/companion.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/server/sqlite_store.hpp"
 
@@ -33,6 +34,25 @@ std::map<std::string, StoreOpener>& registry() {
   return r;
 }
 
+// The PostgreSQL store is a module (percept-store-postgresql.so) so that a verb on SQLite never
+// maps libpq (docs/architecture.md, "How verbs are loaded"); loaded, it registers its scheme.
+void load_store_module(const std::string& scheme) {
+  if (scheme != "postgresql") return;
+  static std::mutex loading;
+  std::lock_guard lock(loading);
+  try {
+    using Register = void (*)();
+    static const auto register_module = reinterpret_cast<Register>(
+        companion_symbol("percept-store-postgresql.so", "percept_store_postgresql_register"));
+    register_module();
+  } catch (const RuntimeError& e) {
+    throw RuntimeError(
+        std::string("--db postgresql://…: cannot load the PostgreSQL store (it needs "
+                    "PostgreSQL's client library, libpq.so.5, installed): ") +
+        e.what());
+  }
+}
+
 }  // namespace
 
 void register_store_scheme(const std::string& scheme, StoreOpener opener) {
@@ -44,15 +64,20 @@ std::unique_ptr<Store> open_store(const std::string& location, const StoreOption
   const auto colon = location.find("://");
   if (colon != std::string::npos && colon > 0 &&
       location.find_first_not_of("abcdefghijklmnopqrstuvwxyz+", 0) == colon) {
-    const std::string scheme = location.substr(0, colon);
-    StoreOpener opener;
-    {
+    const std::string given = location.substr(0, colon);
+    const std::string scheme = given == "postgres" ? "postgresql" : given;
+    const auto registered = [&scheme] {
       std::lock_guard lock(registry_mutex());
-      const auto it = registry().find(scheme == "postgres" ? "postgresql" : scheme);
-      if (it != registry().end()) opener = it->second;
+      const auto it = registry().find(scheme);
+      return it == registry().end() ? StoreOpener() : it->second;
+    };
+    StoreOpener opener = registered();
+    if (!opener) {
+      load_store_module(scheme);
+      opener = registered();
     }
     if (!opener)
-      throw UsageError("--db '" + scheme +
+      throw UsageError("--db '" + given +
                        "://…': this percept has no store for that scheme (a file path selects "
                        "SQLite)");
     return opener(location, options);

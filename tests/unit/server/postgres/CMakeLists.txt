@@ -9,9 +9,12 @@
 # their cost (initdb, ffmpeg).
 function(percept_postgres_test name timeout)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE percept_server PkgConfig::LIBPQ Boost::headers
+  # The store's classes linked in (postgres_store_test); open_store still loads the module
+  # (the conformance suite), which takes its percept symbols from the test binary.
+  target_link_libraries(${name} PRIVATE percept_store_postgresql_linked Boost::headers
                         Threads::Threads percept_test_support GTest::gtest_main percept_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT ${timeout}
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")

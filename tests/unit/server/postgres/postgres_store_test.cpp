@@ -9,9 +9,9 @@
 #include <thread>
 
 #include "percept/core/errors.hpp"
-#include "percept/server/postgres_store.hpp"
 #include "percept/server/sqlite_store.hpp"
 #include "postgres_cluster.hpp"
+#include "postgres_store.hpp"
 
 namespace percept::test {
 namespace {

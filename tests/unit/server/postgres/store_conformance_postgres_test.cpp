@@ -1,7 +1,7 @@
 // The storage conformance suite (store_conformance.hpp) on the PostgreSQL store, each test on a
-// fresh database of the binary's throw-away cluster, opened through open_store (so the
-// "postgresql://" selection is tested too).
-#include "percept/server/postgres_store.hpp"
+// fresh database of the binary's throw-away cluster, opened through open_store: the store is
+// the dlopen'ed module percept-store-postgresql.so (so the "postgresql://" selection and the
+// module's loading are tested too).
 #include "postgres_cluster.hpp"
 #include "store_conformance.hpp"
 
@@ -13,10 +13,7 @@ std::vector<StoreFactory> postgres_factories() {
   StoreFactory f;
   f.name = "Postgres";
   f.fresh = [] { return fresh_database("conformance"); };
-  f.open = [](const std::string& location) {
-    server::register_postgres_store();
-    return server::open_store(location);
-  };
+  f.open = [](const std::string& location) { return server::open_store(location); };
   return {f};
 }
 

@@ -1,4 +1,4 @@
-#include "percept/server/postgres_store.hpp"
+#include "postgres_store.hpp"
 
 #include <algorithm>
 
