@@ -6,7 +6,6 @@
 // (LD_DEBUG=files, one extra run).
 // startup_bench [--runs N] [--percept PATH] [--baseline PATH]
 #include <fcntl.h>
-#include <png.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -25,8 +24,11 @@
 #include <string>
 #include <vector>
 
+#include "gray_png.hpp"
+
 extern char** environ;
 namespace fs = std::filesystem;
+using percept::test::write_gray_png;
 
 namespace {
 
@@ -41,25 +43,6 @@ struct Result {
   double median_ms, p90_ms, cpu_ms, max_rss_mb;
   int libraries;
 };
-
-void write_gray_png(const fs::path& file, int w, int h, int seed) {
-  std::FILE* fp = std::fopen(file.c_str(), "wb");
-  if (!fp) throw std::runtime_error("cannot write " + file.string());
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  png_init_io(png, fp);
-  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  std::vector<png_byte> row(static_cast<std::size_t>(w));
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) row[x] = static_cast<png_byte>((x * 7 + y * 13 + seed) % 256);
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  std::fclose(fp);
-}
 
 // Runs the command once; stderr goes to `err_file` (or /dev/null). Returns wall ms and rusage.
 double run_once(const std::string& exe, const std::vector<std::string>& args, rusage& usage,

@@ -3,7 +3,6 @@
 // dlopens) hold no OpenImageIO, OpenCV, OpenGL or PostgreSQL for --version, `stats kendall-w`
 // and `metric psnr`, no libpq for `serve` and `export` on SQLite, and --version maps the C++
 // runtime alone. Structure, not time: the timings are bench/startup's.
-#include <png.h>
 #include <stdlib.h>
 
 #include <cstdio>
@@ -15,10 +14,12 @@
 
 #include <gtest/gtest.h>
 
+#include "gray_png.hpp"
 #include "percept/server/sqlite_store.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
+using percept::test::write_gray_png;
 
 namespace {
 
@@ -29,25 +30,6 @@ fs::path temp_dir() {
     return d;
   }();
   return dir;
-}
-
-void write_gray_png(const fs::path& file, int w, int h, int seed) {
-  std::FILE* fp = std::fopen(file.c_str(), "wb");
-  ASSERT_NE(fp, nullptr);
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  png_init_io(png, fp);
-  png_set_IHDR(png, info, w, h, 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  std::vector<png_byte> row(static_cast<std::size_t>(w));
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) row[x] = static_cast<png_byte>((x * 7 + y * 13 + seed) % 256);
-    png_write_row(png, row.data());
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  std::fclose(fp);
 }
 
 // The base names of every object the dynamic linker mapped while `args` ran.
