@@ -145,7 +145,9 @@ function consentPage() {
     instructionsPage();
   });
   decline.addEventListener("click", () => {
-    const text = study.texts.declined ? study.texts.declined[lang] : t(lang, "declined_default");
+    // The default text says what comes next: the redirect when there is one, else closing.
+    const redirects = Boolean(study.return && study.return.redirect);
+    const text = study.texts.declined ? study.texts.declined[lang] : t(lang, redirects ? "declined_redirect" : "declined_default");
     exitPage([el("h2", { id: "declined", text: t(lang, "declined_title") }), textBlock(text)], study.return);
   });
   setTitle(study.texts.title[lang]);

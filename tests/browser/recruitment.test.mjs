@@ -26,12 +26,20 @@ const sizes = [
 let profiles = 0;
 
 // Opens the start page in a fresh browser profile; `visit(page)` then acts and checks.
+// `noReturnRedirect`: the study as the page gets it has a return code but no redirect.
 async function withPage(options, visit) {
-  const { slow, name, ...contextOptions } = options;
+  const { slow, name, noReturnRedirect, ...contextOptions } = options;
   const context = await launch(join(dir, `p${profiles++}`), contextOptions);
   try {
     // The recruitment site is not reached: the redirect is caught and answered here.
     await context.route(`${recruiter}/**`, (route) => route.fulfill({ contentType: "text/html", body: "<title>recruitment site</title><p>recruitment site</p>" }));
+    if (noReturnRedirect)
+      await context.route("**/api/study", async (route) => {
+        const response = await route.fetch();
+        const study = await response.json();
+        delete study.return.redirect;
+        await route.fulfill({ response, json: study });
+      });
     const page = await context.newPage();
     page.on("pageerror", (e) => { throw e; });
     if (slow) await throttle(context, page, 40 * 1024);
@@ -68,8 +76,32 @@ try {
       await page.click("#decline", { timeout: 60000 });
       await page.waitForSelector("#declined");
       assert.equal((await page.textContent("#declined")).trim(), "You are not taking part");
-      assert.match(await page.textContent("main"), /You chose not to take part\. Nothing was recorded\./);
+      const text = await page.textContent("main");
+      assert.match(text, /You chose not to take part\. Nothing was recorded\. This page takes you back to the recruitment site\./);
+      assert.doesNotMatch(text, /close this page/, "a redirect follows: not a page to close");
       await expectExit(page, exits.return, `recruitment-declined-${name}`);
+    });
+  // The same in French; and without a redirect the page says it can be closed, in both languages.
+  const declineIn = async (page, language) => {
+    if (language !== "en") await page.click(`[data-lang="${language}"]`, { timeout: 60000 });
+    await page.click("#decline", { timeout: 60000 });
+    await page.waitForSelector("#declined");
+    await page.waitForSelector("#exit-code");
+    return page.textContent("main");
+  };
+  await withPage(sizes[0], async (page) => {
+    const text = await declineIn(page, "fr");
+    assert.match(text, /Rien n'a été enregistré\. Cette page vous ramène au site de recrutement\./);
+    assert.doesNotMatch(text, /fermer cette page/);
+    assert.equal(await page.getAttribute("#exit-link", "href"), exits.return.redirect);
+  });
+  for (const language of ["en", "fr"])
+    await withPage({ ...sizes[0], noReturnRedirect: true }, async (page) => {
+      const text = await declineIn(page, language);
+      assert.match(text, language === "en" ? /Nothing was recorded\. You can close this page\./ : /Rien n'a été enregistré\. Vous pouvez fermer cette page\./);
+      assert.doesNotMatch(text, /recruitment site in a few seconds|site de recrutement dans quelques secondes|takes you back|vous ramène/);
+      assert.equal(await page.locator("#exit-link").count(), 0, "no redirect, no link");
+      assert.equal((await page.textContent("#exit-code")).trim(), exits.return.code);
     });
   let sessions = JSON.parse(await (await fetch(`${server.url}api/admin/summary`, { headers: { Authorization: `Bearer ${server.secret}` } })).text());
   assert.equal(sessions.participants.length, 0, "a decline records nobody");
