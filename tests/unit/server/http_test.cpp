@@ -217,6 +217,19 @@ TEST_F(HttpTest, StrictBodiesMethodsHostAndHead) {
   const Reply refused = answer(s, valid_answer(tasks[1], "trial-abandon-2"));
   expect_error(refused, 409);
   EXPECT_NE(refused.body.find("\"abandoned\""), std::string::npos) << refused.body;
+  // The order of the checks (docs/formats.md): an abandoned participant's answer gets its 400 or
+  // 422 first, and a resent stored answer is 409 abandoned, not 200 duplicate.
+  nlohmann::json wrong_task = valid_answer(tasks[1], "trial-abandon-3");
+  wrong_task["task"] = tasks[0]["id"];
+  const Reply misfit = answer(s, wrong_task);
+  expect_error(misfit, 422);
+  EXPECT_NE(misfit.body.find("\"wrong_task\""), std::string::npos) << misfit.body;
+  nlohmann::json no_position = valid_answer(tasks[1], "trial-abandon-3");
+  no_position.erase("position");
+  expect_error(answer(s, no_position), 400);
+  const Reply resent = answer(s, valid_answer(tasks[0], "trial-abandon-1"));
+  expect_error(resent, 409);
+  EXPECT_NE(resent.body.find("\"abandoned\""), std::string::npos) << resent.body;
   ASSERT_EQ(request(port(), "POST", status_path, R"({"status":"active"})", admin).status, 200);
   EXPECT_EQ(answer(s, valid_answer(tasks[1], "trial-abandon-2")).status, 200);
 
