@@ -3,7 +3,7 @@
 # studies made by make_test_study.sh (ffmpeg lavfi test sources).
 percept_add_test(server_unit_test LABELS unit
   SOURCES validation_test.cpp static_files_test.cpp storage_test.cpp study_templates_test.cpp
-    store_conformance_sqlite_test.cpp forced_choice_test.cpp
+    store_conformance_sqlite_test.cpp forced_choice_test.cpp export_golden_test.cpp
   LIBS percept_server SQLite::SQLite3 Boost::headers)
 target_include_directories(server_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/study_server/src)
 
