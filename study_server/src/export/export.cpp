@@ -5,7 +5,7 @@
 
 #include "../study/kinds/kind_support.hpp"
 #include "percept/formats/csv.hpp"
-#include "percept/formats/version.hpp"
+#include "percept/formats/responses.hpp"
 #include "percept/server/store.hpp"
 #include "percept/server/task_kind.hpp"
 
@@ -25,8 +25,9 @@ nlohmann::json iso8601_or_null(std::int64_t ms) {
   return iso8601(ms);
 }
 
-nlohmann::json duration_or_null(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json();
+std::optional<std::string> unless_empty(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  return s;
 }
 
 // True when a catch trial of this participant failed.
@@ -36,42 +37,45 @@ bool excluded(const std::vector<StoredTrial>& stored) {
   return false;
 }
 
-nlohmann::json participant_json(const Participant& p, const std::vector<StoredTrial>& stored) {
-  ExportLists lists = {{"trials", nlohmann::json::array()},
-                       {"forms", nlohmann::json::array()},
-                       {"criteria", nlohmann::json::object()},
-                       {"questionnaire", nlohmann::json::object()}};
+// The JSON export's line of a participant (formats/responses.hpp): the envelope here, each
+// trial's own fields by its kind.
+formats::responses::Participant participant_record(const Participant& p,
+                                                   const std::vector<StoredTrial>& stored) {
+  formats::responses::Participant out;
   for (const auto& t : stored) {
-    nlohmann::json common = {{"task", t.task},
-                             {"type", t.type},
-                             {"position", t.position},
-                             {"trial_id", t.trial_id},
-                             {"client_duration_ms", t.client_duration_ms},
-                             {"server_duration_ms", duration_or_null(t.server_duration_ms)},
-                             {"received_at", t.received_at},
-                             {"practice", t.task_info.value("practice", false)}};
-    for (const char* key : {"display", "playback", "events", "first_move_ms"})
-      if (t.client.contains(key)) common[key] = t.client[key];
-    kind_of(t).export_json(t, std::move(common), lists);
+    formats::responses::Trial common;
+    common.task = t.task;
+    common.type = t.type;
+    common.position = t.position;
+    common.trial_id = t.trial_id;
+    common.client_duration_ms = t.client_duration_ms;
+    common.server_duration_ms = t.server_duration_ms;
+    common.received_at = t.received_at;
+    common.practice = t.task_info.value("practice", false);
+    if (t.client.contains("display")) common.display = t.client["display"];
+    if (t.client.contains("playback")) common.playback = t.client["playback"];
+    if (t.client.contains("events")) common.events = t.client["events"];
+    if (t.client.contains("first_move_ms")) common.first_move_ms = t.client["first_move_ms"];
+    kind_of(t).export_json(t, std::move(common), out);
   }
-  return {{"format", std::string(formats::responses_format)},
-          {"study_id", p.study_id},
-          {"participant", participant_label(p.id)},
-          {"status", p.status},
-          {"started_at", p.started_at},
-          {"finished_at", p.finished_at.empty() ? nlohmann::json() : nlohmann::json(p.finished_at)},
-          {"recruitment", p.recruitment},
-          {"recruitment_id",
-           p.recruitment_id.empty() ? nlohmann::json() : nlohmann::json(p.recruitment_id)},
-          {"last_seen_at", iso8601_or_null(p.last_seen_ms)},
-          {"language", p.language},
-          {"environment", p.environment},
-          {"exclude", excluded(stored)},
-          {"assignment", p.assignment},
-          {"trials", lists["trials"]},
-          {"forms", lists["forms"]},
-          {"criteria", lists["criteria"]},
-          {"questionnaire", lists["questionnaire"]}};
+  out.study_id = p.study_id;
+  out.participant = participant_label(p.id);
+  out.status = p.status;
+  out.started_at = p.started_at;
+  out.finished_at = unless_empty(p.finished_at);
+  if (p.recruitment.is_object())
+    for (const auto& [key, value] : p.recruitment.items())
+      out.recruitment[key] = value.get<std::string>();  // checked when the session started
+  out.recruitment_id = unless_empty(p.recruitment_id);
+  if (p.last_seen_ms > 0) out.last_seen_at = iso8601(p.last_seen_ms);
+  out.language = p.language;
+  out.environment = p.environment;
+  out.exclude = excluded(stored);
+  const auto& a = p.assignment;  // {condition, task_order, item_orders}: the policy's
+  if (a.contains("condition")) out.assignment.condition = a["condition"];
+  if (a.contains("task_order")) out.assignment.task_order = a["task_order"];
+  if (a.contains("item_orders")) out.assignment.item_orders = a["item_orders"];
+  return out;
 }
 
 // A cell of the export: a person opens it in a spreadsheet, so formulas are defused.
@@ -200,9 +204,7 @@ std::size_t export_responses(Store& db, ExportFormat format, std::ostream& out) 
     ++count;
     const std::vector<StoredTrial> stored = db.trials(p.id);
     if (format == ExportFormat::json) {
-      out << participant_json(p, stored).dump(-1, ' ', false,
-                                              nlohmann::json::error_handler_t::replace)
-          << '\n';
+      formats::responses::write_line(out, participant_record(p, stored));
       return;
     }
     const std::string who = participant_label(p.id);

@@ -184,12 +184,14 @@ TEST(ForcedChoice, ExportsOneCsvRowPerPairAndItsChoicesInTheJson) {
   EXPECT_EQ(rows[0].field, "b;a");
   EXPECT_EQ(rows[0].value, "right");
   EXPECT_EQ(rows[1].value, "left");
-  nlohmann::json lists = {{"trials", nlohmann::json::array()}, {"forms", nlohmann::json::array()}};
-  kind.export_json(trial, {{"task", "pairs"}}, lists);
-  ASSERT_EQ(lists["trials"].size(), 1u);
-  EXPECT_EQ(lists["trials"][0]["choices"], trial.answer);
-  EXPECT_EQ(lists["trials"][0]["criterion"], "flatness");
-  EXPECT_TRUE(lists["forms"].empty());
+  ExportLists lists;
+  formats::responses::Trial common;
+  common.task = "pairs";
+  kind.export_json(trial, common, lists);
+  ASSERT_EQ(lists.trials.size(), 1u);
+  EXPECT_EQ(lists.trials[0].fields["choices"], trial.answer);
+  EXPECT_EQ(lists.trials[0].fields["criterion"], "flatness");
+  EXPECT_TRUE(lists.forms.empty());
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "percept/formats/responses.hpp"
+
 namespace percept::config {
 class Node;
 }
@@ -34,8 +36,8 @@ struct CsvRow {
   std::string row_type, field, value;          // the appended columns of the same names
 };
 
-// The JSON export's lists of one participant: "trials", "forms", "criteria", "questionnaire".
-using ExportLists = nlohmann::json;
+// The JSON export's lists of one participant: trials, forms, criteria, questionnaire.
+using ExportLists = formats::responses::Lists;
 
 class TaskKind {
  public:
@@ -74,9 +76,9 @@ class TaskKind {
   virtual void stored_info(const Task& task, const nlohmann::json& answer,
                            const std::string& language, nlohmann::json& info) const;
 
-  // The JSON export: puts a stored trial (`common` holds the fields every trial has) into the
-  // participant's lists.
-  virtual void export_json(const StoredTrial& trial, nlohmann::json common,
+  // The JSON export: puts a stored trial (`common` holds the fields every trial has; the kind
+  // adds its own to common.fields) into the participant's lists.
+  virtual void export_json(const StoredTrial& trial, formats::responses::Trial common,
                            ExportLists& lists) const = 0;
   // The CSV export: the rows of a stored trial, each through `row`.
   virtual void csv_rows(const StoredTrial& trial,

@@ -76,10 +76,11 @@ class CriteriaFormKind : public TaskKind {
   }
 
   // A form, and its answers under "criteria" keyed by item.
-  void export_json(const StoredTrial& t, nlohmann::json common, ExportLists& lists) const override {
-    lists["forms"].push_back(std::move(common));
+  void export_json(const StoredTrial& t, formats::responses::Trial common,
+                   ExportLists& lists) const override {
+    lists.forms.push_back(std::move(common));
     for (auto it = t.answer.begin(); it != t.answer.end(); ++it)
-      lists["criteria"][it.key()] = it.value();
+      lists.criteria[it.key()] = it.value();
   }
 
   // One row per item and check box (and its free text), empty ranking columns.

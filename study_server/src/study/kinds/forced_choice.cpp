@@ -154,10 +154,11 @@ class ForcedChoiceKind : public TaskKind {
   }
 
   // A trial, beside the rankings, with its choices.
-  void export_json(const StoredTrial& t, nlohmann::json common, ExportLists& lists) const override {
-    common["criterion"] = t.criterion;
-    common["choices"] = t.answer;
-    lists["trials"].push_back(std::move(common));
+  void export_json(const StoredTrial& t, formats::responses::Trial common,
+                   ExportLists& lists) const override {
+    common.fields["criterion"] = t.criterion;
+    common.fields["choices"] = t.answer;
+    lists.trials.push_back(std::move(common));
   }
 
   // One row per pair: the chosen item, field "LEFT;RIGHT" (as shown), value the side chosen.

@@ -97,10 +97,11 @@ class QuestionnaireKind : public TaskKind {
   }
 
   // A form, and its answers under "questionnaire" keyed by question.
-  void export_json(const StoredTrial& t, nlohmann::json common, ExportLists& lists) const override {
-    lists["forms"].push_back(std::move(common));
+  void export_json(const StoredTrial& t, formats::responses::Trial common,
+                   ExportLists& lists) const override {
+    lists.forms.push_back(std::move(common));
     for (auto it = t.answer.begin(); it != t.answer.end(); ++it)
-      lists["questionnaire"][it.key()] = it.value();
+      lists.questionnaire[it.key()] = it.value();
   }
 
   // One row per answered question, empty item and ranking columns.

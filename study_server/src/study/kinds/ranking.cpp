@@ -171,12 +171,13 @@ class RankingKind : public TaskKind {
     }
   }
 
-  void export_json(const StoredTrial& t, nlohmann::json common, ExportLists& lists) const override {
-    common["criterion"] = t.criterion;
-    common["ranking"] = t.answer;
-    if (t.task_info.contains("ends")) common["ends"] = t.task_info["ends"];
-    if (t.task_info.contains("catch")) common["catch"] = t.task_info["catch"];
-    lists["trials"].push_back(std::move(common));
+  void export_json(const StoredTrial& t, formats::responses::Trial common,
+                   ExportLists& lists) const override {
+    common.fields["criterion"] = t.criterion;
+    common.fields["ranking"] = t.answer;
+    if (t.task_info.contains("ends")) common.fields["ends"] = t.task_info["ends"];
+    if (t.task_info.contains("catch")) common.fields["catch"] = t.task_info["catch"];
+    lists.trials.push_back(std::move(common));
   }
 
   // One row per ranked item: its position and the items tied with it.
