@@ -238,7 +238,7 @@ std::vector<Line> parse_lines(const std::string& text, const std::string& name) 
     try {
       object = json::parse(line);
     } catch (const json::parse_error& e) {
-      throw RuntimeError(where + ", column " + std::to_string(e.byte) + " is not valid JSON");
+      throw RuntimeError(where + " is not valid JSON (at column " + std::to_string(e.byte) + ")");
     }
     Participant p = read_participant(object, where);
     out.push_back({std::move(where), std::move(p)});

@@ -84,7 +84,7 @@ TEST(ResponsesSchema, ErrorsNameTheLineAndJsonPath) {
             "r.jsonl: line 1: format: expected \"percept-responses/1\", got "
             "\"percept-responses/2\"");
   EXPECT_EQ(error_of("[1]"), "r.jsonl: line 1: expected a JSON object (one participant)");
-  EXPECT_EQ(error_of("{\"participant\":"), "r.jsonl: line 1, column 16 is not valid JSON");
+  EXPECT_EQ(error_of("{\"participant\":"), "r.jsonl: line 1 is not valid JSON (at column 16)");
 }
 
 }  // namespace
