@@ -5,132 +5,125 @@
 
 #include "percept/core/errors.hpp"
 #include "percept/formats/manifest.hpp"
-#include "percept/formats/version.hpp"
+#include "percept/formats/responses.hpp"
 
 namespace percept::analysis {
 namespace {
 
 using nlohmann::json;
+namespace responses = formats::responses;
 
-std::string where(const std::string& name, std::size_t line) {
-  return name + ": line " + std::to_string(line);
+// The errors of the checks below: "<file>: line N: <JSON path>: <problem>".
+struct Place {
+  const std::string& where;
+  std::string path;
+  [[noreturn]] void fail(std::string_view message) const { responses::fail(where, path, message); }
+  Place at(const std::string& key) const { return {where, path + "." + key}; }
+  Place at(std::size_t i) const { return {where, path + "[" + std::to_string(i) + "]"}; }
+};
+
+// A value as an error shows it (invalid UTF-8 replaced).
+std::string shown(const json& v) { return v.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+std::string string_of(const json& v, const Place& at) {
+  if (!v.is_string()) at.fail("expected a string, got " + shown(v));
+  return v.get<std::string>();
 }
 
-std::string get_string(const json& o, const char* key, const std::string& at, bool required) {
-  if (!o.contains(key) || o[key].is_null()) {
-    if (required) throw RuntimeError(at + ": missing \"" + key + "\"");
-    return {};
+// A ranking kind's `ranking`: groups of tied item ids, the first holds position 1.
+std::vector<std::vector<std::string>> read_ranking(const json& r, const Place& at) {
+  if (!r.is_array()) at.fail("expected a list of groups of item ids");
+  std::vector<std::vector<std::string>> out;
+  for (std::size_t g = 0; g < r.size(); ++g) {
+    const Place gat = at.at(g);
+    if (!r[g].is_array() || r[g].empty()) gat.fail("expected a non-empty list of item ids");
+    std::vector<std::string> group;
+    for (std::size_t i = 0; i < r[g].size(); ++i) group.push_back(string_of(r[g][i], gat.at(i)));
+    out.push_back(std::move(group));
   }
-  if (!o[key].is_string()) throw RuntimeError(at + ": \"" + key + "\" must be a string");
-  return o[key].get<std::string>();
+  return out;
 }
 
-std::optional<double> get_number(const json& o, const char* key, const std::string& at) {
-  if (!o.contains(key) || o[key].is_null()) return std::nullopt;
-  if (!o[key].is_number()) throw RuntimeError(at + ": \"" + key + "\" must be a number");
-  return o[key].get<double>();
+// A forced choice's `choices`: the pairs as shown and the item chosen of each.
+std::vector<Choice> read_choices(const json& c, const Place& at) {
+  if (!c.is_array()) at.fail("expected a list of {\"left\", \"right\", \"chosen\"}");
+  std::vector<Choice> out;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Place cat = at.at(i);
+    if (!c[i].is_object()) cat.fail("expected {\"left\", \"right\", \"chosen\"}");
+    const auto item = [&](const char* key) {
+      if (!c[i].contains(key)) cat.at(key).fail("missing");
+      return string_of(c[i][key], cat.at(key));
+    };
+    Choice choice{item("left"), item("right"), item("chosen")};
+    if (choice.chosen != choice.left && choice.chosen != choice.right)
+      cat.at("chosen").fail("must be its left or right item");
+    out.push_back(std::move(choice));
+  }
+  return out;
 }
 
-Trial parse_trial(const json& t, const std::string& at) {
-  if (!t.is_object()) throw RuntimeError(at + " is not an object");
+// The analysed trial: the envelope's fields and the kind's own (`criterion`, `ranking`,
+// `choices`). A ranking needs its ranking, a forced choice its choices; a trial without a type
+// (a hand-written file) one of them.
+Trial read_trial(const responses::Trial& t, const Place& at) {
   Trial trial;
-  trial.task = get_string(t, "task", at, true);
-  trial.type = get_string(t, "type", at, false);
-  trial.criterion = get_string(t, "criterion", at, false);
-  trial.trial_id = get_string(t, "trial_id", at, false);
-  if (t.contains("position") && t["position"].is_number_integer())
-    trial.position = t["position"].get<int>();
-  trial.client_ms = get_number(t, "client_duration_ms", at);
-  trial.server_ms = get_number(t, "server_duration_ms", at);
-  if (t.contains("ranking") && !t["ranking"].is_null()) {
-    const json& r = t["ranking"];
-    if (!r.is_array()) throw RuntimeError(at + ": \"ranking\" must be a list of groups");
-    for (std::size_t g = 0; g < r.size(); ++g) {
-      const std::string gat = at + ".ranking[" + std::to_string(g) + "]";
-      if (!r[g].is_array() || r[g].empty())
-        throw RuntimeError(gat + " must be a non-empty list of item ids");
-      std::vector<std::string> group;
-      for (const auto& id : r[g]) {
-        if (!id.is_string()) throw RuntimeError(gat + " holds a non-string item id");
-        group.push_back(id.get<std::string>());
-      }
-      trial.ranking.push_back(std::move(group));
-    }
-  }
-  if (t.contains("choices") && !t["choices"].is_null()) {
-    const json& c = t["choices"];
-    if (!c.is_array()) throw RuntimeError(at + ": \"choices\" must be a list of pairs");
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      const std::string cat = at + ".choices[" + std::to_string(i) + "]";
-      if (!c[i].is_object()) throw RuntimeError(cat + " must be {\"left\", \"right\", \"chosen\"}");
-      Choice choice{get_string(c[i], "left", cat, true), get_string(c[i], "right", cat, true),
-                    get_string(c[i], "chosen", cat, true)};
-      if (choice.chosen != choice.left && choice.chosen != choice.right)
-        throw RuntimeError(cat + ": \"chosen\" must be its left or right item");
-      trial.choices.push_back(std::move(choice));
-    }
-  }
+  trial.task = t.task;
+  trial.type = t.type;
+  trial.trial_id = t.trial_id;
+  trial.position = t.position;
+  trial.client_ms = t.client_duration_ms;
+  trial.server_ms = t.server_duration_ms;
+  const json& f = t.fields;
+  if (f.contains("criterion") && !f["criterion"].is_null())
+    trial.criterion = string_of(f["criterion"], at.at("criterion"));
+  const bool ranks = t.type == "column_ranking" || t.type == "row_ranking";
+  const bool chooses = t.type == "forced_choice";
+  if (f.contains("ranking"))
+    trial.ranking = read_ranking(f["ranking"], at.at("ranking"));
+  else if (ranks)
+    at.at("ranking").fail("missing");
+  if (f.contains("choices"))
+    trial.choices = read_choices(f["choices"], at.at("choices"));
+  else if (chooses)
+    at.at("choices").fail("missing");
+  if (t.type.empty() && !f.contains("ranking") && !f.contains("choices"))
+    at.fail("missing \"ranking\" (or \"choices\" for a forced choice)");
   return trial;
+}
+
+Participant read_participant(const responses::Participant& r, const std::string& where) {
+  Participant p;
+  p.id = r.participant;
+  p.status = r.status;
+  p.study_id = r.study_id;
+  p.exclude = r.exclude;
+  p.recruitment = r.recruitment;
+  p.condition = r.assignment.condition;
+  p.task_order = r.assignment.task_order;
+  for (std::size_t k = 0; k < r.trials.size(); ++k)
+    if (!r.trials[k].practice)  // never analysed
+      p.trials.push_back(read_trial(r.trials[k], {where, "trials[" + std::to_string(k) + "]"}));
+  for (const auto& [item, boxes] : r.criteria)
+    for (const auto& [key, value] : boxes.items()) {
+      const Place at{where, "criteria." + item + "." + key};
+      if (value.is_boolean())
+        p.criteria[item][key] = value.get<bool>();
+      else if (key != "text")
+        at.fail("expected true or false, got " + shown(value));
+      else if (!string_of(value, at).empty())
+        p.criteria_text[item] = value.get<std::string>();
+    }
+  p.questionnaire = r.questionnaire;
+  return p;
 }
 
 }  // namespace
 
 std::vector<Participant> parse_responses(const std::string& text, const std::string& name) {
   std::vector<Participant> out;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string at = where(name, n);
-    json o;
-    try {
-      o = json::parse(line);
-    } catch (const json::parse_error& e) {
-      throw RuntimeError(at + " is not valid JSON (" + std::string(e.what()) + ")");
-    }
-    if (!o.is_object()) throw RuntimeError(at + " is not a JSON object");
-    const std::string format = get_string(o, "format", at, false);
-    if (!format.empty() && format != formats::responses_format)
-      throw RuntimeError(at + ": unknown format '" + format + "' (expected " +
-                         std::string(formats::responses_format) + ")");
-    Participant p;
-    p.id = get_string(o, "participant", at, true);
-    p.status = get_string(o, "status", at, false);
-    p.study_id = get_string(o, "study_id", at, false);
-    p.exclude = o.contains("exclude") && o["exclude"].is_boolean() && o["exclude"].get<bool>();
-    if (o.contains("recruitment") && o["recruitment"].is_object())
-      for (const auto& [key, value] : o["recruitment"].items())
-        if (value.is_string()) p.recruitment[key] = value.get<std::string>();
-    if (o.contains("assignment") && o["assignment"].is_object()) {
-      const json& a = o["assignment"];
-      p.condition = get_string(a, "condition", at + ": assignment", false);
-      if (a.contains("task_order") && a["task_order"].is_array())
-        for (const auto& t : a["task_order"])
-          if (t.is_string()) p.task_order.push_back(t.get<std::string>());
-    }
-    if (o.contains("trials")) {
-      if (!o["trials"].is_array()) throw RuntimeError(at + ": \"trials\" must be a list");
-      for (std::size_t k = 0; k < o["trials"].size(); ++k) {
-        const json& t = o["trials"][k];
-        if (t.is_object() && t.value("practice", false) == true) continue;  // never analysed
-        p.trials.push_back(parse_trial(t, at + ": trials[" + std::to_string(k) + "]"));
-      }
-    }
-    if (o.contains("criteria") && o["criteria"].is_object())
-      for (const auto& [item, crit] : o["criteria"].items()) {
-        if (!crit.is_object()) continue;
-        for (const auto& [key, value] : crit.items()) {
-          if (value.is_boolean())
-            p.criteria[item][key] = value.get<bool>();
-          else if (key == "text" && value.is_string() && !value.get<std::string>().empty())
-            p.criteria_text[item] = value.get<std::string>();
-        }
-      }
-    if (o.contains("questionnaire")) p.questionnaire = o["questionnaire"];
-    out.push_back(std::move(p));
-  }
+  for (const auto& line : responses::parse_lines(text, name))
+    out.push_back(read_participant(line.participant, line.where));
   return out;
 }
 

@@ -32,3 +32,8 @@ add_dependencies(analysis_chapter11_report_test percept)
 # The forced-choice analysis hook (binomial test vs scipy, counts, Case V).
 percept_add_test(analysis_forced_choice_test LABELS unit SOURCES forced_choice_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
+# The responses export as `percept analyze` reads it (formats/responses.hpp): errors name the
+# JSON path.
+percept_add_test(analysis_responses_test LABELS integration SOURCES responses_test.cpp
+                 LIBS percept_analysis nlohmann_json::nlohmann_json)
+add_dependencies(analysis_responses_test percept)

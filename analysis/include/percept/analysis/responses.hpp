@@ -37,7 +37,8 @@ struct Participant {
   nlohmann::json questionnaire;
 };
 
-// Reads every line; a malformed line is a RuntimeError naming the file and line.
+// Reads every line through formats/responses.hpp; a malformed line is a RuntimeError naming the
+// file, line and JSON path.
 std::vector<Participant> read_responses(const std::string& path);
 std::vector<Participant> parse_responses(const std::string& text, const std::string& name);
 
