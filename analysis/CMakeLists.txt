@@ -16,7 +16,6 @@ add_library(percept_analysis
   src/input.cpp
   src/responses.cpp
   src/study.cpp
-  src/svg.cpp
   src/report.cpp
   cli/stats_commands.cpp
   cli/analyze_command.cpp

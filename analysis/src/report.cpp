@@ -11,10 +11,12 @@
 #include "percept/core/errors.hpp"
 #include "percept/core/json_output.hpp"
 #include "percept/formats/csv.hpp"
-#include "svg.hpp"
+#include "percept/formats/svg.hpp"
 
 namespace percept::analysis {
 namespace {
+
+namespace svg = formats::svg;
 
 using nlohmann::json;
 using svg::escape;

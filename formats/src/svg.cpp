@@ -1,10 +1,10 @@
-#include "svg.hpp"
+#include "percept/formats/svg.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace percept::analysis::svg {
+namespace percept::formats::svg {
 
 std::string escape(const std::string& text) {
   std::string out;
@@ -197,4 +197,4 @@ const std::string& color(std::size_t i) {
   return palette[i % palette.size()];
 }
 
-}  // namespace percept::analysis::svg
+}  // namespace percept::formats::svg

@@ -1,10 +1,12 @@
 #pragma once
-// A small SVG plotting kit for the report: linear axes with nice ticks, and the primitives the
-// figures of chapters 10-11 need (points, lines, boxes, bars, text). Output is plain SVG markup.
+// The one SVG plotting kit of the reports (`percept analyze`'s report.html, the figures of
+// chapters 10-11; `percept metric temporal`'s report.html): linear axes with nice ticks, and the
+// primitives the figures need (points, lines, polylines, boxes, bars, text). Output is plain SVG
+// markup, no scripts.
 #include <string>
 #include <vector>
 
-namespace percept::analysis::svg {
+namespace percept::formats::svg {
 
 std::string escape(const std::string& text);
 std::string num(double v);  // compact coordinate
@@ -59,4 +61,4 @@ class Plot {
 // A qualitative palette (Okabe–Ito), readable by colour-blind readers.
 const std::string& color(std::size_t i);
 
-}  // namespace percept::analysis::svg
+}  // namespace percept::formats::svg
