@@ -155,6 +155,16 @@ void Plot::line(double x1, double y1, double x2, double y2, const std::string& c
            (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\"") + "/>";
 }
 
+void Plot::polyline(const std::vector<std::pair<double, double>>& points, const std::string& c,
+                    double w) {
+  body_ += "<polyline fill=\"none\" stroke=\"" + c + "\" stroke-width=\"" + num(w) + "\" points=\"";
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i) body_ += ' ';
+    body_ += num(X(points[i].first)) + ',' + num(Y(points[i].second));
+  }
+  body_ += "\"/>";
+}
+
 void Plot::rect(double x1, double y1, double x2, double y2, const std::string& fill,
                 const std::string& stroke, const std::string& dash) {
   const double a = std::min(X(x1), X(x2)), b = std::min(Y(y1), Y(y2));

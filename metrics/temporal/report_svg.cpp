@@ -1,34 +1,21 @@
-// A small SVG line plot (analysis/src/svg.cpp is not a public header of percept_analysis, and
-// metrics may not depend on analysis): axes, ticks, one polyline per stimulus, a legend.
+// The HTML report of `percept metric temporal`: a table of the per-stimulus measures and one
+// line plot over time per measure, drawn with the reports' one SVG kit (formats/svg.hpp).
 #include "report_svg.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <sstream>
+
+#include "percept/formats/svg.hpp"
 
 namespace percept::metrics::temporal {
 namespace {
 
-const char* kColours[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e",
-                          "#e6ab02", "#a6761d", "#666666", "#1f78b4", "#b2df8a"};
+namespace svg = formats::svg;
+using svg::escape;
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
-
+// A table cell: 4 significant digits, "–" for a measure that does not apply.
 std::string fmt(double v, int digits = 4) {
   if (!std::isfinite(v)) return "–";
   std::ostringstream s;
@@ -37,6 +24,8 @@ std::string fmt(double v, int digits = 4) {
   return s.str();
 }
 
+// One measure over the frames, a line per stimulus and a legend of the stimuli on the right;
+// empty when no stimulus has a finite value.
 std::string plot(const std::vector<StimulusMeasures>& all, const std::string& title,
                  const std::function<double(const FrameMeasures&)>& value) {
   double lo = INFINITY, hi = -INFINITY;
@@ -50,36 +39,23 @@ std::string plot(const std::vector<StimulusMeasures>& all, const std::string& ti
   if (!std::isfinite(lo)) return "";
   lo = std::min(lo, 0.0);
   if (hi <= lo) hi = lo + 1;
-  const double W = 640, H = 260, L = 60, R = 170, T = 24, B = 36;
-  auto X = [&](double f) { return L + (W - L - R) * f / frames; };
-  auto Y = [&](double v) { return H - B - (H - T - B) * (v - lo) / (hi - lo); };
-  std::ostringstream o;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
-    << "' font-family='sans-serif' font-size='11'>\n<text x='" << L << "' y='14' font-size='13'>"
-    << escape(title) << "</text>\n";
-  o << "<line x1='" << L << "' y1='" << H - B << "' x2='" << W - R << "' y2='" << H - B
-    << "' stroke='black'/><line x1='" << L << "' y1='" << T << "' x2='" << L << "' y2='" << H - B
-    << "' stroke='black'/>\n";
-  for (int i = 0; i <= 4; ++i) {
-    const double v = lo + (hi - lo) * i / 4, f = frames * i / 4.0;
-    o << "<text x='" << L - 4 << "' y='" << Y(v) + 4 << "' text-anchor='end'>" << fmt(v, 3)
-      << "</text><text x='" << X(f) << "' y='" << H - B + 14 << "' text-anchor='middle'>"
-      << fmt(f, 3) << "</text>\n";
-  }
-  o << "<text x='" << (L + W - R) / 2 << "' y='" << H - 4
-    << "' text-anchor='middle'>frame</text>\n";
+  svg::Plot p(640, std::max(260.0, 64 + 14.0 * static_cast<double>(all.size())), 60, 170, 28, 40);
+  p.x_range(0, frames);
+  p.y_range(lo, hi);
+  p.title(title);
+  p.y_axis("", true);
+  p.x_axis("frame");
   for (std::size_t i = 0; i < all.size(); ++i) {
-    const char* c = kColours[i % 10];
-    o << "<polyline fill='none' stroke='" << c << "' stroke-width='1.5' points='";
-    for (const auto& f : all[i].per_frame) {
-      const double v = value(f);
-      if (std::isfinite(v)) o << X(f.frame) << ',' << Y(v) << ' ';
-    }
-    o << "'/>\n<text x='" << W - R + 8 << "' y='" << T + 14 * i + 8 << "' fill='" << c << "'>"
-      << escape(all[i].id) << "</text>\n";
+    std::vector<std::pair<double, double>> points;
+    for (const auto& f : all[i].per_frame)
+      if (const double v = value(f); std::isfinite(v)) points.emplace_back(f.frame, v);
+    p.polyline(points, svg::color(i));
+    const double y = p.top() + 14 * static_cast<double>(i) + 8;
+    p.raw("<rect x=\"" + svg::num(p.right_edge() + 8) + "\" y=\"" + svg::num(y - 8) +
+          "\" width=\"10\" height=\"10\" fill=\"" + svg::color(i) + "\"/>");
+    p.text(p.right_edge() + 22, y + 1, all[i].id, "start");
   }
-  o << "</svg>\n";
-  return o.str();
+  return p.str();
 }
 
 }  // namespace

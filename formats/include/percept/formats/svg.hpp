@@ -4,6 +4,7 @@
 // primitives the figures need (points, lines, polylines, boxes, bars, text). Output is plain SVG
 // markup, no scripts.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace percept::formats::svg {
@@ -36,6 +37,9 @@ class Plot {
              const std::string& tip = "");
   void line(double x1, double y1, double x2, double y2, const std::string& color,
             double width = 1.5, const std::string& dash = "");
+  // A line through `points` (data coordinates), e.g. a measure over time.
+  void polyline(const std::vector<std::pair<double, double>>& points, const std::string& color,
+                double width = 1.5);
   void rect(double x1, double y1, double x2, double y2, const std::string& fill,
             const std::string& stroke = "none", const std::string& dash = "");
   void text(double x, double y, const std::string& s, const std::string& anchor = "middle",
