@@ -10,6 +10,7 @@ namespace {
 
 using nlohmann::json;
 
+// The envelope's keys of a trial; the others are its kind's (Trial::fields).
 const char* const trial_keys[] = {"task",
                                   "type",
                                   "position",
@@ -35,7 +36,6 @@ class At {
       : where_(where), value_(value), path_(std::move(path)) {}
 
   const json& json_value() const { return value_; }
-  bool has(const char* key) const { return value_.contains(key); }
   At key(const std::string& k) const {
     return {where_, value_[k], path_.empty() ? k : path_ + "." + k};
   }
@@ -189,6 +189,7 @@ Participant read_participant(const json& object, const std::string& where) {
   const At root(where, object, "");
   if (!object.is_object()) fail(where, "", "expected a JSON object (one participant)");
   static const char* const keys[] = {
+      // the participant's keys
       "format",      "study_id",       "participant",  "status",   "started_at",   "finished_at",
       "recruitment", "recruitment_id", "last_seen_at", "language", "environment",  "exclude",
       "assignment",  "trials",         "forms",        "criteria", "questionnaire"};

@@ -63,9 +63,9 @@ formats::responses::Participant participant_record(const Participant& p,
   out.status = p.status;
   out.started_at = p.started_at;
   out.finished_at = unless_empty(p.finished_at);
-  if (p.recruitment.is_object())
+  if (p.recruitment.is_object())  // strings, checked when the session started
     for (const auto& [key, value] : p.recruitment.items())
-      out.recruitment[key] = value.get<std::string>();  // checked when the session started
+      out.recruitment[key] = value.is_string() ? value.get<std::string>() : value.dump();
   out.recruitment_id = unless_empty(p.recruitment_id);
   if (p.last_seen_ms > 0) out.last_seen_at = iso8601(p.last_seen_ms);
   out.language = p.language;
