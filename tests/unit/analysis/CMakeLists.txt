@@ -38,3 +38,8 @@ percept_add_test(analysis_results_golden_test LABELS integration SOURCES results
 add_dependencies(analysis_results_golden_test percept)
 percept_add_test(analysis_results_report_test LABELS unit SOURCES results_report_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
+# The responses export as `percept analyze` reads it (formats/responses.hpp): errors name the
+# JSON path.
+percept_add_test(analysis_responses_test LABELS integration SOURCES responses_test.cpp
+                 LIBS percept_analysis nlohmann_json::nlohmann_json)
+add_dependencies(analysis_responses_test percept)

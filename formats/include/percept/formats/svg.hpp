@@ -1,10 +1,13 @@
 #pragma once
-// A small SVG plotting kit for the report: linear axes with nice ticks, and the primitives the
-// figures of chapters 10-11 need (points, lines, boxes, bars, text). Output is plain SVG markup.
+// The one SVG plotting kit of the reports (`percept analyze`'s report.html, the figures of
+// chapters 10-11; `percept metric temporal`'s report.html): linear axes with nice ticks, and the
+// primitives the figures need (points, lines, polylines, boxes, bars, text). Output is plain SVG
+// markup, no scripts.
 #include <string>
+#include <utility>
 #include <vector>
 
-namespace percept::analysis::svg {
+namespace percept::formats::svg {
 
 std::string escape(const std::string& text);
 std::string num(double v);  // compact coordinate
@@ -34,6 +37,9 @@ class Plot {
              const std::string& tip = "");
   void line(double x1, double y1, double x2, double y2, const std::string& color,
             double width = 1.5, const std::string& dash = "");
+  // A line through `points` (data coordinates), e.g. a measure over time.
+  void polyline(const std::vector<std::pair<double, double>>& points, const std::string& color,
+                double width = 1.5);
   void rect(double x1, double y1, double x2, double y2, const std::string& fill,
             const std::string& stroke = "none", const std::string& dash = "");
   void text(double x, double y, const std::string& s, const std::string& anchor = "middle",
@@ -59,4 +65,4 @@ class Plot {
 // A qualitative palette (Okabe–Ito), readable by colour-blind readers.
 const std::string& color(std::size_t i);
 
-}  // namespace percept::analysis::svg
+}  // namespace percept::formats::svg
