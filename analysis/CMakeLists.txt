@@ -11,7 +11,8 @@ add_library(percept_analysis
   src/bootstrap_counts.cpp
   src/plackett_luce.cpp
   src/pairwise.cpp
-  src/forced_choice.cpp
+  src/binomial.cpp
+  src/kind_analysis.cpp
   src/plan.cpp
   src/input.cpp
   src/responses.cpp

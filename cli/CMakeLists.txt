@@ -27,6 +27,9 @@ foreach(entry ${percept_parts})
   add_dependencies(percept ${program})  # building `percept` builds every verb
   list(APPEND percept_part_programs ${program})
 endforeach()
+# `percept analyze` runs the task kinds' analysis hooks (percept/analysis/kind_analysis.hpp),
+# which live with the kinds: percept-analysis links them (no database or HTTP library).
+target_link_libraries(percept-analysis PRIVATE percept_task_kinds)
 
 # `cmake --install build/release [--prefix DIR]`: the binary, its part executables and modules
 # (libexec/percept), the participant pages and dashboard (found by `percept serve` in

@@ -1,9 +1,15 @@
-# libpercept_server: Study server (HTTP, storage behind store.hpp: SQLite built in, PostgreSQL).
-# The task kinds are the files of src/study/kinds (one per kind, listed in its registry.cpp).
+# libpercept_task_kinds: the study definition and the task kinds, the files of src/study/kinds
+# (one per kind, listed in its registry.cpp), each with its analysis hook. No database, HTTP or
+# crypto library: percept-analysis links it for the hooks (docs/architecture.md).
 file(GLOB PERCEPT_TASK_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/study/kinds/*.cpp)
+add_library(percept_task_kinds ${PERCEPT_TASK_KINDS} src/study/study.cpp)
+target_include_directories(percept_task_kinds PUBLIC include PRIVATE src)
+target_link_libraries(percept_task_kinds
+  PUBLIC percept_core percept_formats nlohmann_json::nlohmann_json
+  PRIVATE percept_analysis percept_warnings)
+
+# libpercept_server: Study server (HTTP, storage behind store.hpp: SQLite built in, PostgreSQL).
 add_library(percept_server
-  ${PERCEPT_TASK_KINDS}
-  src/study/study.cpp
   src/study/validation.cpp
   src/study/client_reports.cpp
   src/study/assignment.cpp
@@ -30,7 +36,7 @@ target_compile_definitions(percept_server PRIVATE
   PERCEPT_DEFAULT_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
   BOOST_BEAST_USE_STD_STRING_VIEW)
 target_link_libraries(percept_server
-  PUBLIC percept_core percept_formats
+  PUBLIC percept_core percept_formats percept_task_kinds
   PRIVATE percept_analysis percept_warnings Boost::headers SQLite::SQLite3 PkgConfig::LIBPQ
           OpenSSL::Crypto
           Threads::Threads)
@@ -39,11 +45,11 @@ target_link_libraries(percept_server
 # never in CI. The validation source is compiled into it so that libFuzzer sees its coverage.
 option(PERCEPT_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND PERCEPT_BUILD_FUZZERS)
-  add_executable(percept_fuzz_answer fuzz/fuzz_answer.cpp src/study/validation.cpp
+  add_executable(percept_fuzz_answer fuzz/fuzz_answer.cpp src/study/validation.cpp src/study/study.cpp
                  src/study/client_reports.cpp ${PERCEPT_TASK_KINDS})
   target_include_directories(percept_fuzz_answer PRIVATE include)
-  target_link_libraries(percept_fuzz_answer PRIVATE percept_core nlohmann_json::nlohmann_json
-                        percept_warnings)
+  target_link_libraries(percept_fuzz_answer PRIVATE percept_core percept_formats percept_analysis
+                        nlohmann_json::nlohmann_json percept_warnings)
   target_compile_options(percept_fuzz_answer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(percept_fuzz_answer PRIVATE -fsanitize=fuzzer,address,undefined)
 endif()

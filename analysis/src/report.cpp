@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "percept/analysis/kind_analysis.hpp"
 #include "percept/analysis/study.hpp"
 #include "percept/core/errors.hpp"
 #include "percept/core/json_output.hpp"
@@ -608,8 +609,10 @@ std::string render_report_html(const json& r) {
        "</style></head><body>";
   const auto& o = r["options"];
   const auto& parts = r["participants"];
-  h << "<h1>Percept: analysis of the rankings" << (study.empty() ? "" : " — " + escape(study))
-    << "</h1>";
+  // A study of a kind's tasks only (forced choices) has no ranking section, only the kind's.
+  const bool rankings = !r["tasks"].empty();
+  h << "<h1>Percept: analysis" << (rankings ? " of the rankings" : "")
+    << (study.empty() ? "" : " — " + escape(study)) << "</h1>";
   if (parts.contains("simulated") && parts["simulated"].get<std::size_t>() > 0)
     h << "<p class=\"simulated\">" << parts["simulated"]
       << " of these participants are simulated observers (recruitment parameter "
@@ -620,14 +623,16 @@ std::string render_report_html(const json& r) {
         : parts.value("failed_catch", std::size_t{0}) > 0
             ? " (completed only; " + std::to_string(parts["failed_catch"].get<std::size_t>()) +
                   " left out for a failed attention trial)"
-            : std::string(" (completed only)"))
-    << "; " << r["tasks"].size() << (r["tasks"].size() == 1 ? " ranking task" : " ranking tasks")
-    << ". Similarity groups: "
-    << (o["groups_test"] == "rank-sum" ? "Wilcoxon rank-sum (as the thesis)"
-                                       : "Wilcoxon signed-rank (paired)")
-    << ", α = " << f(o["alpha"]) << (o["holm"].get<bool>() ? ", Holm-corrected" : ", uncorrected")
-    << ". Tables: <code>scale.csv</code>, <code>pairwise.csv</code> (both tests), "
-       "<code>kendall_w.csv</code> and the others next to this file.</p>";
+            : std::string(" (completed only)"));
+  if (rankings)
+    h << "; " << r["tasks"].size() << (r["tasks"].size() == 1 ? " ranking task" : " ranking tasks")
+      << ". Similarity groups: "
+      << (o["groups_test"] == "rank-sum" ? "Wilcoxon rank-sum (as the thesis)"
+                                         : "Wilcoxon signed-rank (paired)")
+      << ", α = " << f(o["alpha"]) << (o["holm"].get<bool>() ? ", Holm-corrected" : ", uncorrected")
+      << ". Tables: <code>scale.csv</code>, <code>pairwise.csv</code> (both tests), "
+         "<code>kendall_w.csv</code> and the others next to this file";
+  h << ".</p>";
   if (r.contains("external_methods") && !r["external_methods"].empty()) {
     h << "<p class=\"note\">External methods (frames rendered outside Percept, imported by "
          "<code>study build</code>; analysed like the others): ";
@@ -637,12 +642,12 @@ std::string render_report_html(const json& r) {
         << "</code>)";
     h << ".</p>";
   }
-  h << methods_html(r);
+  if (rankings) h << methods_html(r);
   h << summary_figure(r);
   // Sections only for what the study collected: no empty criteria or metrics per task.
   bool any_criteria = false;
   for (const auto& t : r["tasks"]) any_criteria = any_criteria || t.contains("criteria");
-  if (!any_criteria || r["metrics"].empty())
+  if (rankings && (!any_criteria || r["metrics"].empty()))
     h << "<p class=\"note\">"
       << (any_criteria ? "" : "No criteria form was answered in this study. ")
       << (r["metrics"].empty()
@@ -737,7 +742,10 @@ std::string render_report_html(const json& r) {
       h << "</div></details>";
     }
   }
-  h << table_10_3(r);
+  if (rankings) h << table_10_3(r);
+  // Each task kind's section (kind_analysis.hpp), where results.json has its block.
+  for (const auto& hook : kind_analyses())
+    if (hook.report_section && r.contains(hook.kind)) h << hook.report_section(r[hook.kind], r);
   h << "</body></html>\n";
   return h.str();
 }

@@ -10,8 +10,8 @@
 
 #include "percept/analysis/case_v.hpp"
 #include "percept/analysis/correlation.hpp"
-#include "percept/analysis/forced_choice.hpp"
 #include "percept/analysis/input.hpp"
+#include "percept/analysis/kind_analysis.hpp"
 #include "percept/analysis/normality.hpp"
 #include "percept/analysis/plackett_luce.hpp"
 #include "percept/analysis/plan.hpp"
@@ -487,7 +487,19 @@ json analyze_study(const std::vector<Participant>& participants,
                               : t.server_ms ? *t.server_ms / 1000
                                             : std::nan(""));
     }
-  if (tasks.empty()) throw RuntimeError("the responses hold no ranking trial to analyse");
+  // The task kinds' own blocks (kind_analysis.hpp), each under its kind's name.
+  std::map<std::string, json> kind_blocks;
+  const KindAnalysisInput input{included, [&manifest](const std::string& id) {
+                                  const auto it = manifest.find(id);
+                                  return it != manifest.end() ? display_label(it->second) : id;
+                                }};
+  std::string readers = "ranking";
+  for (const auto& hook : kind_analyses()) {
+    readers += " or " + hook.kind;
+    if (json block = hook.summarise(input); !block.is_null()) kind_blocks[hook.kind] = block;
+  }
+  if (tasks.empty() && kind_blocks.empty())
+    throw RuntimeError("the responses hold no " + readers + " trial to analyse");
   std::sort(task_order.begin(), task_order.end());
   if (!o.task_order.empty()) {  // the study's order first, then the others alphabetically
     auto rank = [&](const std::string& id) {
@@ -540,9 +552,7 @@ json analyze_study(const std::vector<Participant>& participants,
   out["external_methods"] = json::array();
   for (const auto& [group, label] : external)
     out["external_methods"].push_back({{"group", group}, {"label", label}});
-  // The forced-choice kind's hook (forced_choice.hpp): present only when the study has some.
-  const json choices = forced_choice_summary(included);
-  if (!choices["tasks"].empty()) out["forced_choice"] = choices;
+  for (auto& [kind, block] : kind_blocks) out[kind] = std::move(block);
   return out;
 }
 

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <initializer_list>
-#include <map>
 #include <set>
 #include <string_view>
 
@@ -77,22 +76,6 @@ AnswerRequest parse_answer_request(std::string_view body) {
       bad(cat({"unknown key '", k.substr(0, 64), "'"}));
   }
   return r;
-}
-
-int discordant_pairs(const std::vector<std::vector<std::string>>& expected,
-                     const nlohmann::json& answer) {
-  std::map<std::string, std::size_t> rank;  // item → its group in the answer
-  for (std::size_t g = 0; g < answer.size(); ++g)
-    for (const auto& id : answer[g]) rank[id.get<std::string>()] = g;
-  int discordant = 0;
-  for (std::size_t a = 0; a < expected.size(); ++a)
-    for (std::size_t b = a + 1; b < expected.size(); ++b)
-      for (const auto& lower : expected[a])
-        for (const auto& higher : expected[b]) {
-          const auto l = rank.find(lower), h = rank.find(higher);
-          if (l != rank.end() && h != rank.end() && l->second > h->second) ++discordant;
-        }
-  return discordant;
 }
 
 nlohmann::json validate_payload(const Task& task, const nlohmann::json& payload,

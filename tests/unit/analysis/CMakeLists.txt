@@ -29,6 +29,10 @@ percept_add_test(analysis_chapter11_report_test LABELS integration
                  SOURCES chapter11_report_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
 add_dependencies(analysis_chapter11_report_test percept)
-# The forced-choice analysis hook (binomial test vs scipy, counts, Case V).
+# The forced-choice analysis hook (binomial test vs scipy, counts, Case V, results.json and
+# report.html of a study of forced choices only), from the kind's file.
 percept_add_test(analysis_forced_choice_test LABELS unit SOURCES forced_choice_test.cpp
-                 LIBS percept_analysis nlohmann_json::nlohmann_json)
+                 LIBS percept_analysis percept_task_kinds nlohmann_json::nlohmann_json)
+percept_add_test(analysis_forced_choice_cli_test LABELS integration
+                 SOURCES forced_choice_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(analysis_forced_choice_cli_test percept)

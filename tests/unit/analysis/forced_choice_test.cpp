@@ -1,6 +1,8 @@
 // The forced-choice analysis: the exact binomial test against scipy.stats.binomtest
 // (tests/fixtures/analysis/generate_forced_choice.py; 1e-9 relative, the same sum), and the
-// per-pair counts, side bias and Case V scale of a small set of choices.
+// kind's hook (study_server/src/study/kinds/forced_choice.cpp, reached through the registration
+// percept-analysis makes): the per-pair counts, side bias and Case V scale of a small set of
+// choices, and its report section.
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -8,10 +10,26 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "percept/analysis/forced_choice.hpp"
+#include "percept/analysis/binomial.hpp"
+#include "percept/analysis/kind_analysis.hpp"
+#include "percept/analysis/study.hpp"
+#include "percept/server/task_kind.hpp"
 
 namespace percept::analysis {
 namespace {
+
+// The forced-choice kind's hook, as `percept analyze` finds it.
+const KindAnalysis& forced_choice_hook() {
+  server::register_kind_analyses();
+  for (const auto& hook : kind_analyses())
+    if (hook.kind == "forced_choice") return hook;
+  throw std::runtime_error("the forced_choice kind registered no analysis hook");
+}
+
+nlohmann::json forced_choice_summary(const std::vector<const Participant*>& participants) {
+  return forced_choice_hook().summarise(
+      {participants, [](const std::string& id) { return "label of " + id; }});
+}
 
 TEST(ForcedChoiceAnalysis, BinomialTestMatchesScipy) {
   std::ifstream in(std::string(PERCEPT_FIXTURE_DIR) + "/analysis/forced_choice.json");
@@ -64,7 +82,97 @@ TEST(ForcedChoiceAnalysis, CountsEachPairTheSideAndScalesTheItems) {
   ASSERT_EQ(scale["items"], (nlohmann::json{"x", "y", "z"}));
   EXPECT_GT(scale["scale_z"][0].get<double>(), scale["scale_z"][1].get<double>());
   EXPECT_GT(scale["scale_z"][1].get<double>(), scale["scale_z"][2].get<double>());
-  EXPECT_TRUE(forced_choice_summary({})["tasks"].empty());
+  EXPECT_EQ(t["items"], (nlohmann::json{"x", "y", "z"}));
+  EXPECT_EQ(t["labels"], (nlohmann::json{"label of x", "label of y", "label of z"}));
+  EXPECT_TRUE(forced_choice_summary({}).is_null()) << "no choices: no results.json block";
+}
+
+// Twelve judges of the pairs x–y, x–z and y–z: x beats y 10-2, x beats z 12-0, y beats z 7-5;
+// the left item is chosen 9 times of 36 (2 + 0 + 2 + 5: a side bias).
+std::vector<Participant> choices_only() {
+  std::vector<Participant> people(12);
+  for (std::size_t j = 0; j < people.size(); ++j) {
+    people[j].id = "P" + std::to_string(j);
+    people[j].status = "completed";
+    Trial t;
+    t.task = "pairs";
+    t.type = "forced_choice";
+    t.criterion = "temporal_coherence";
+    t.position = 1;
+    // The right item is the one chosen, except where y beats z on the left (judges 0 and 1).
+    t.choices.push_back({"y", "x", j < 10 ? "x" : "y"});
+    t.choices.push_back({"z", "x", "x"});
+    if (j < 2)
+      t.choices.push_back({"y", "z", "y"});
+    else
+      t.choices.push_back({"z", "y", j < 7 ? "y" : "z"});
+    people[j].trials.push_back(t);
+  }
+  return people;
+}
+
+// A study of forced choices only is analysed: its block, no ranking task, and the report shows
+// the kind's numbers and no ranking section.
+TEST(ForcedChoiceAnalysis, AStudyOfChoicesOnlyIsAnalysedAndReported) {
+  forced_choice_hook();  // registers the hooks, as percept-analysis does
+  const auto people = choices_only();
+  std::map<std::string, ManifestItem> manifest;
+  manifest["x"] = {"x", "Ours & co", "ours", "video", "", false};
+  const auto results = analyze_study(people, manifest, {}, {});
+  EXPECT_TRUE(results["tasks"].empty());
+  ASSERT_TRUE(results.contains("forced_choice"));
+  const auto& t = results["forced_choice"]["tasks"][0];
+  EXPECT_EQ(t["judges"], 12);
+  EXPECT_EQ(t["labels"][0], "y");
+  EXPECT_EQ(t["labels"][1], "Ours & co") << "the manifest's label";
+  EXPECT_EQ(t["pairs"][0], (nlohmann::json{{"a", "x"},
+                                           {"b", "y"},
+                                           {"n", 12},
+                                           {"a_chosen", 10},
+                                           {"b_chosen", 2},
+                                           {"p", binomial_two_sided_p(10, 12)}}));
+  EXPECT_EQ(t["pairs"][2]["a_chosen"], 7);
+  EXPECT_EQ(t["left"]["chosen"], 9);
+
+  const std::string html = render_report_html(results);
+  const auto has = [&html](const std::string& text) {
+    EXPECT_NE(html.find(text), std::string::npos) << "the report lacks: " << text;
+  };
+  has("<h2>Forced choice: temporal coherence <small>(task pairs)</small></h2>");
+  has("12 judges, 3 pairs, 36 choices");
+  // The pair x–y: its label escaped, its counts, its share and its binomial p (bold, < 0.05).
+  has("<tr><td>Ours &amp; co</td><td style=\"text-align:left\">y</td><td>12</td><td>10</td>"
+      "<td>2</td><td>83.3 %</td><td><b>0.03857</b></td></tr>");
+  // x–z 12-0: p = 2/4096.
+  has("<td>12</td><td>0</td><td>100 %</td><td><b>0.0004883</b></td>");
+  // The side bias: the left item 9 times of 36.
+  has("<tr><td>36</td><td>9</td><td>25 %</td><td><b>" + html_number(binomial_two_sided_p(9, 36)) +
+      "</b></td></tr>");
+  // The Case V scale, first the item chosen most.
+  has("<h3>Thurstone Case V scale from the pair counts</h3>");
+  const auto& cv = t["case_v"];
+  ASSERT_EQ(cv["items"][1], "x");
+  has("<tr><td>Ours &amp; co</td><td>" + html_number(cv["scale_jod"][1]) + "</td><td>" +
+      html_number(cv["scale_z"][1]) + "</td>");
+  EXPECT_LT(html.find("Ours &amp; co</td><td>" + html_number(cv["scale_jod"][1])),
+            html.find("<tr><td>y</td><td>" + html_number(cv["scale_jod"][0])))
+      << "the scale lists the item chosen most first";
+  for (const char* ranking : {"Concordance", "<h2>Methods</h2>", "ranking task", "Similarity"})
+    EXPECT_EQ(html.find(ranking), std::string::npos) << "a ranking section: " << ranking;
+}
+
+// Without a trial of any kind the analysis says what it looked for.
+TEST(ForcedChoiceAnalysis, NoTrialToAnalyseNamesWhatItReads) {
+  forced_choice_hook();
+  std::vector<Participant> people(1);
+  people[0].status = "completed";
+  try {
+    analyze_study(people, {}, {}, {});
+    ADD_FAILURE() << "nothing to analyse must be refused";
+  } catch (const std::exception& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "the responses hold no ranking or forced_choice trial to analyse");
+  }
 }
 
 // The export's forced-choice trials are read with their choices; a bad one names its place.

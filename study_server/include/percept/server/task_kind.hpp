@@ -1,8 +1,9 @@
 #pragma once
 // One descriptor per task kind (docs/architecture.md "Adding a task kind"): how its study.json
 // block is read, how a participant's presentation is drawn, what the page gets, how an answer
-// is checked, what is stored with it and how it is exported. The kinds are listed in one table,
-// study_server/src/study/kinds/registry.cpp; nothing else switches on a task's type.
+// is checked, what is stored with it, how it is exported and how `percept analyze` reads it. The
+// kinds are listed in one table, study_server/src/study/kinds/registry.cpp; nothing else
+// switches on a task's type.
 #include <functional>
 #include <random>
 #include <string>
@@ -13,6 +14,9 @@
 
 namespace percept::config {
 class Node;
+}
+namespace percept::analysis {
+struct KindAnalysis;
 }
 
 namespace percept::server {
@@ -81,6 +85,11 @@ class TaskKind {
   // The CSV export: the rows of a stored trial, each through `row`.
   virtual void csv_rows(const StoredTrial& trial,
                         const std::function<void(const CsvRow&)>& row) const = 0;
+
+  // Its part of `percept analyze` (percept/analysis/kind_analysis.hpp): the block it adds to
+  // results.json and its section of report.html; nullptr for none (the rankings are analysed
+  // by the analysis part itself).
+  virtual const analysis::KindAnalysis* analysis() const { return nullptr; }
 };
 
 // The registered kinds, in the order of registry.cpp.
@@ -89,5 +98,8 @@ const std::vector<const TaskKind*>& task_kinds();
 const TaskKind* find_task_kind(std::string_view name);
 // The kind named `name`; throws std::out_of_range when none is.
 const TaskKind& task_kind(std::string_view name);
+// Hands every kind's analysis hook to the analysis part (analysis::register_kind_analysis); the
+// executable that runs `percept analyze` calls it once at start (cli/parts/analysis_main.cpp).
+void register_kind_analyses();
 
 }  // namespace percept::server

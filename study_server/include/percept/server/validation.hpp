@@ -62,7 +62,8 @@ nlohmann::json validate_payload(const Task& task, const nlohmann::json& payload,
                                 const nlohmann::json& shown);
 
 // The pairs of items strictly ordered one way in `expected` and strictly the other way in
-// `answer` (both lists of groups; items in one group are tied). For catch trials.
+// `answer` (both lists of groups; items in one group are tied). For catch trials (defined with the
+// ranking kind, kinds/ranking.cpp).
 int discordant_pairs(const std::vector<std::vector<std::string>>& expected,
                      const nlohmann::json& answer);
 

@@ -3,11 +3,21 @@
 // (every pair of them once) or pairs (explicit [a, b] pairs), shuffle (per participant: the
 // order of the pairs and which item of a pair is on the left; default true), practice.
 // Stored answer: [{"left": id, "right": id, "chosen": id}, ...] in the order shown.
+// Its analysis (results.json "forced_choice", docs/analysis.md): per task, per pair how often
+// each item was chosen with the exact binomial test against chance, the share of left choices
+// (a side bias) with the same test, and a Thurstone Case V scale from the pair counts; and the
+// report's section of those.
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "kind_support.hpp"
+#include "percept/analysis/binomial.hpp"
+#include "percept/analysis/case_v.hpp"
+#include "percept/analysis/kind_analysis.hpp"
 #include "percept/server/store.hpp"
 
 namespace percept::server::kinds {
@@ -35,6 +45,174 @@ nlohmann::json to_json(const std::vector<Pair>& pairs) {
 // [[a, b], ...] as the study lists them.
 nlohmann::json as_listed(const Task& task) {
   return to_json(std::any_cast<const ForcedChoiceSpec&>(task.spec).pairs);
+}
+
+// {"tasks": [{"task", "criterion", "judges", "items", "labels", "pairs": [{"a", "b", "n",
+// "a_chosen", "b_chosen", "p"}], "left": {"n", "chosen", "p"}, "case_v": {"items", "scale_z",
+// "scale_jod"}}]} over the participants' forced-choice trials, tasks in order of first
+// appearance, items in order of first appearance, pairs keyed a < b; null when there are none.
+nlohmann::json summarise(const analysis::KindAnalysisInput& in) {
+  struct Tally {
+    std::string criterion;
+    std::vector<std::string> items;  // in order of first appearance
+    std::map<std::pair<std::string, std::string>, std::array<std::int64_t, 2>> pairs;  // a < b
+    std::int64_t left = 0, total = 0, judges = 0;
+  };
+  std::vector<std::string> order;
+  std::map<std::string, Tally> tasks;
+  for (const auto* p : in.participants)
+    for (const auto& t : p->trials) {
+      if (t.choices.empty()) continue;
+      auto [it, fresh] = tasks.try_emplace(t.task);
+      if (fresh) order.push_back(t.task);
+      Tally& tally = it->second;
+      tally.criterion = t.criterion;
+      ++tally.judges;
+      for (const auto& c : t.choices) {
+        for (const auto* id : {&c.left, &c.right})
+          if (std::find(tally.items.begin(), tally.items.end(), *id) == tally.items.end())
+            tally.items.push_back(*id);
+        const bool swapped = c.right < c.left;
+        auto& counts =
+            tally.pairs[swapped ? std::pair(c.right, c.left) : std::pair(c.left, c.right)];
+        ++counts[(c.chosen == c.left) == swapped ? 1 : 0];  // [a chosen, b chosen]
+        tally.left += c.chosen == c.left;
+        ++tally.total;
+      }
+    }
+  if (order.empty()) return nullptr;
+  using analysis::binomial_two_sided_p;
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& id : order) {
+    const Tally& tally = tasks[id];
+    nlohmann::json pairs = nlohmann::json::array(), labels = nlohmann::json::array();
+    for (const auto& item : tally.items) labels.push_back(in.label(item));
+    analysis::PairCounts counts;
+    counts.items = tally.items;
+    counts.wins.assign(tally.items.size(), std::vector<double>(tally.items.size(), 0));
+    const auto index = [&](const std::string& item) {
+      return static_cast<std::size_t>(std::find(tally.items.begin(), tally.items.end(), item) -
+                                      tally.items.begin());
+    };
+    for (const auto& [pair, n] : tally.pairs) {
+      pairs.push_back({{"a", pair.first},
+                       {"b", pair.second},
+                       {"n", n[0] + n[1]},
+                       {"a_chosen", n[0]},
+                       {"b_chosen", n[1]},
+                       {"p", binomial_two_sided_p(n[0], n[0] + n[1])}});
+      counts.wins[index(pair.first)][index(pair.second)] += static_cast<double>(n[0]);
+      counts.wins[index(pair.second)][index(pair.first)] += static_cast<double>(n[1]);
+    }
+    nlohmann::json t = {{"task", id},
+                        {"criterion", tally.criterion},
+                        {"judges", tally.judges},
+                        {"items", tally.items},
+                        {"labels", labels},
+                        {"pairs", pairs},
+                        {"left",
+                         {{"n", tally.total},
+                          {"chosen", tally.left},
+                          {"p", binomial_two_sided_p(tally.left, tally.total)}}}};
+    if (tally.items.size() >= 2) {
+      const analysis::CaseV scale = analysis::thurstone_case_v(counts);
+      t["case_v"] = {
+          {"items", scale.items}, {"scale_z", scale.scale_z}, {"scale_jod", scale.scale_jod}};
+    }
+    out.push_back(std::move(t));
+  }
+  return {{"tasks", out}};
+}
+
+std::string label_in(const nlohmann::json& task, const nlohmann::json& id) {
+  const auto& items = task["items"];
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (items[i] == id) return task["labels"][i].get<std::string>();
+  return id.get<std::string>();
+}
+
+std::string words(std::string id) {  // "coherent_motion" → "coherent motion"
+  std::replace(id.begin(), id.end(), '_', ' ');
+  return id;
+}
+
+// A p-value, bold below α.
+std::string p_cell(const nlohmann::json& p, double alpha) {
+  const bool significant = p.is_number() && p.get<double>() < alpha;
+  return std::string("<td>") + (significant ? "<b>" : "") + analysis::html_number(p) +
+         (significant ? "</b>" : "") + "</td>";
+}
+
+// The report's section: per task the pairs, the side bias and the Case V scale, drawn as bars
+// from 0 so that the order and the distances read at a glance.
+std::string report_section(const nlohmann::json& block, const nlohmann::json& results) {
+  using analysis::html_escape;
+  using analysis::html_number;
+  const nlohmann::json& alpha_json = results["options"]["alpha"];
+  const double alpha = alpha_json.is_number() ? alpha_json.get<double>() : 0.05;
+  std::ostringstream h;
+  for (const auto& t : block["tasks"]) {
+    const std::string criterion = t["criterion"].get<std::string>();
+    h << "<h2>Forced choice" << (criterion.empty() ? "" : ": " + html_escape(words(criterion)))
+      << " <small>(task " << html_escape(t["task"].get<std::string>())
+      << ")</small></h2><p class=\"note\">" << t["judges"]
+      << (t["judges"] == 1 ? " judge, " : " judges, ") << t["pairs"].size()
+      << (t["pairs"].size() == 1 ? " pair, " : " pairs, ") << t["left"]["n"]
+      << " choices. Per pair how often each item was chosen, with the exact two-sided binomial "
+         "test against chance (½, as scipy.stats.binomtest; not corrected for the number of "
+         "pairs); <b>bold</b>: p &lt; α = "
+      << html_number(alpha_json) << ".</p>";
+    h << "<table><tr><th>item a</th><th style=\"text-align:left\">item "
+         "b</th><th>judgements</th><th>a chosen</th>"
+         "<th>b chosen</th><th>share of a</th><th>p</th></tr>";
+    for (const auto& p : t["pairs"]) {
+      const double n = p["n"].get<double>();
+      h << "<tr><td>" << html_escape(label_in(t, p["a"])) << "</td><td style=\"text-align:left\">"
+        << html_escape(label_in(t, p["b"])) << "</td><td>" << p["n"] << "</td><td>" << p["a_chosen"]
+        << "</td><td>" << p["b_chosen"] << "</td><td>"
+        << (n > 0 ? html_number(100 * p["a_chosen"].get<double>() / n, 3) + " %" : "–") << "</td>"
+        << p_cell(p["p"], alpha) << "</tr>";
+    }
+    h << "</table>";
+    const auto& left = t["left"];
+    const double n = left["n"].get<double>();
+    h << "<h3>Side bias</h3><table><tr><th>choices</th><th>left chosen</th><th>share</th>"
+         "<th>p</th></tr><tr><td>"
+      << left["n"] << "</td><td>" << left["chosen"] << "</td><td>"
+      << (n > 0 ? html_number(100 * left["chosen"].get<double>() / n, 3) + " %" : "–") << "</td>"
+      << p_cell(left["p"], alpha)
+      << "</tr></table><p class=\"note\">How often the item on the left was chosen, whatever it "
+         "was; the same test against ½ (H0: no side bias).</p>";
+    if (!t.contains("case_v")) continue;
+    const auto& cv = t["case_v"];
+    std::vector<std::size_t> rows(cv["items"].size());
+    for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+    const auto jod = [&](std::size_t i) {
+      return cv["scale_jod"][i].is_number() ? cv["scale_jod"][i].get<double>() : 0.0;
+    };
+    std::stable_sort(rows.begin(), rows.end(), [&](auto a, auto b) { return jod(a) > jod(b); });
+    double extent = 1e-9;
+    for (const auto i : rows) extent = std::max(extent, std::abs(jod(i)));
+    h << "<h3>Thurstone Case V scale from the pair counts</h3><table><tr><th>item</th>"
+         "<th>JOD</th><th>z</th><th style=\"text-align:center\">scale (0 in the middle)</th>"
+         "</tr>";
+    for (const auto i : rows) {
+      const double width = 120 * std::abs(jod(i)) / extent;  // px of one half of the bar
+      const double from = jod(i) >= 0 ? 120 : 120 - width;
+      h << "<tr><td>" << html_escape(label_in(t, cv["items"][i])) << "</td><td>"
+        << html_number(cv["scale_jod"][i]) << "</td><td>" << html_number(cv["scale_z"][i])
+        << "</td><td><div style=\"position:relative;width:240px;height:12px;"
+           "background:linear-gradient(#999,#999) 120px 0/1px 100% no-repeat\">"
+           "<div style=\"position:absolute;top:1px;height:10px;left:"
+        << html_number(from, 5) << "px;width:" << html_number(width, 5)
+        << "px;background:#0072B2\"></div></div></td></tr>";
+    }
+    h << "</table><p class=\"note\">Maximum likelihood with the probit link on the pair counts "
+         "(each pair also counts 0.5 virtual comparisons judged as a tie, so that a unanimous "
+         "pair stays finite), mean 0; higher = chosen more often. 1 JOD = 75 % of choices; no "
+         "intervals.</p>";
+  }
+  return h.str();
 }
 
 class ForcedChoiceKind : public TaskKind {
@@ -168,6 +346,11 @@ class ForcedChoiceKind : public TaskKind {
       const std::string chosen = c.value("chosen", "");
       row({chosen, "", "", "choice", left + ";" + right, chosen == left ? "left" : "right"});
     }
+  }
+
+  const analysis::KindAnalysis* analysis() const override {
+    static const analysis::KindAnalysis hook{"forced_choice", summarise, report_section};
+    return &hook;
   }
 };
 

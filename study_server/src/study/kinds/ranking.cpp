@@ -2,6 +2,7 @@
 // max_per_column) and row_ranking (chapter 11: a strict order of the items in a row). Their
 // study.json keys: criterion, items, shuffle, max_per_column, ends, practice, catch, examples.
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "kind_support.hpp"
@@ -213,3 +214,24 @@ const TaskKind& row_ranking_kind() {
 }
 
 }  // namespace percept::server::kinds
+
+namespace percept::server {
+
+// The catch trial's check (validation.hpp), with the kind that runs it.
+int discordant_pairs(const std::vector<std::vector<std::string>>& expected,
+                     const nlohmann::json& answer) {
+  std::map<std::string, std::size_t> rank;  // item → its group in the answer
+  for (std::size_t g = 0; g < answer.size(); ++g)
+    for (const auto& id : answer[g]) rank[id.get<std::string>()] = g;
+  int discordant = 0;
+  for (std::size_t a = 0; a < expected.size(); ++a)
+    for (std::size_t b = a + 1; b < expected.size(); ++b)
+      for (const auto& lower : expected[a])
+        for (const auto& higher : expected[b]) {
+          const auto l = rank.find(lower), h = rank.find(higher);
+          if (l != rank.end() && h != rank.end() && l->second > h->second) ++discordant;
+        }
+  return discordant;
+}
+
+}  // namespace percept::server

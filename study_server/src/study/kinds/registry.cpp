@@ -1,8 +1,11 @@
 // The one table of task kinds (docs/architecture.md "Adding a task kind"): a new kind is its own
-// file in this folder, defining `const TaskKind& NAME_kind()`, and one line in each list below.
+// file in this folder, defining `const TaskKind& NAME_kind()` (with its analysis hook, if any,
+// returned by its analysis()), and one line in each list below.
 #include "percept/server/task_kind.hpp"
 
 #include <stdexcept>
+
+#include "percept/analysis/kind_analysis.hpp"
 
 namespace percept::server {
 namespace kinds {
@@ -30,6 +33,12 @@ const TaskKind* find_task_kind(std::string_view name) {
 const TaskKind& task_kind(std::string_view name) {
   if (const TaskKind* kind = find_task_kind(name)) return *kind;
   throw std::out_of_range(std::string("no task kind '").append(name).append("'"));
+}
+
+void register_kind_analyses() {
+  for (const TaskKind* kind : task_kinds())
+    if (const analysis::KindAnalysis* hook = kind->analysis())
+      analysis::register_kind_analysis(*hook);
 }
 
 // The defaults of the optional hooks: no per-participant presentation, nothing more stored.
