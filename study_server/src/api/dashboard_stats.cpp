@@ -21,12 +21,6 @@ bool failed_catch(const std::vector<StoredTrial>& trials) {
   return false;
 }
 
-std::string english_or_first(const LocalText& text) {
-  if (text.empty()) return "";
-  const auto en = text.find("en");
-  return en != text.end() ? en->second : text.begin()->second;
-}
-
 using Groups = std::vector<std::vector<std::size_t>>;
 
 // Kendall's W and the z-scores of one set of judges, or why they are undefined.
@@ -119,12 +113,8 @@ nlohmann::json dashboard_summary(const Study& study, Store& db) {
       for (double v : d) sum += v;
       t["mean_client_ms"] = sum / static_cast<double>(d.size());
     }
+    task.kind->dashboard(task, t);  // a ranking's criterion and direction
     if (task.is_ranking()) {
-      t["criterion"] = task.criterion;
-      // z > 0: ranked nearer the first position, whose words the study gives.
-      t["direction"] = {{"positive_z", "ranked first"},
-                        {"first", english_or_first(task.end_first)},
-                        {"last", english_or_first(task.end_last)}};
       // kendall_w and z_scores: the live set (as before); completed: what the report counts.
       const auto now = concordance(task, live[task.id], "active and completed");
       if (now.contains("W")) {

@@ -126,6 +126,8 @@ TEST(DashboardAgreement, DashboardAndReportGiveTheSameWOnTheSameCompletedPartici
       EXPECT_NE(t["kendall_w"]["W"].get<double>(), merged["W"].get<double>());
       EXPECT_EQ(t["direction"]["positive_z"], "ranked first");
       EXPECT_EQ(t["direction"]["first"], "most coherent");
+      EXPECT_EQ(t["direction"]["last"], "least coherent");
+      EXPECT_EQ(t["criterion"], t["task"]) << "the ranking kind gives the dashboard its words";
       // The same z-scores as the report on the completed set.
       for (std::size_t i = 0; i < t["completed"]["z_scores"].size(); ++i) {
         const auto& z = t["completed"]["z_scores"][i];

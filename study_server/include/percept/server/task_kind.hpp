@@ -86,6 +86,10 @@ class TaskKind {
   virtual void csv_rows(const StoredTrial& trial,
                         const std::function<void(const CsvRow&)>& row) const = 0;
 
+  // The kind's fields of the task in the dashboard's statistics (GET /api/admin/stats, "tasks"),
+  // beside task, type, answers and mean_client_ms (a ranking: its criterion and direction).
+  virtual void dashboard(const Task& task, nlohmann::json& out) const;
+
   // Its part of `percept analyze` (percept/analysis/kind_analysis.hpp): the block it adds to
   // results.json and its section of report.html; nullptr for none (the rankings are analysed
   // by the analysis part itself).

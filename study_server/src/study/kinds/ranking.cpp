@@ -84,6 +84,15 @@ class RankingKind : public TaskKind {
     read_ranking_extras(study, task, t);
   }
 
+  // The criterion and which end is which, in English where the study has it.
+  void dashboard(const Task& task, nlohmann::json& t) const override {
+    t["criterion"] = task.criterion;
+    // z > 0: ranked nearer the first position, whose words the study gives.
+    t["direction"] = {{"positive_z", "ranked first"},
+                      {"first", text_in(task.end_first, "en")},
+                      {"last", text_in(task.end_last, "en")}};
+  }
+
   nlohmann::json assign(const Task& task, const nlohmann::json&,
                         std::mt19937_64& rng) const override {
     std::vector<std::string> order = task.items;

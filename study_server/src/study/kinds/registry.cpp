@@ -41,11 +41,13 @@ void register_kind_analyses() {
       analysis::register_kind_analysis(*hook);
 }
 
-// The defaults of the optional hooks: no per-participant presentation, nothing more stored.
+// The defaults of the optional hooks: no per-participant presentation, nothing more stored or
+// shown on the dashboard.
 nlohmann::json TaskKind::assign(const Task&, const nlohmann::json&, std::mt19937_64&) const {
   return nullptr;
 }
 void TaskKind::stored_info(const Task&, const nlohmann::json&, const std::string&,
                            nlohmann::json&) const {}
+void TaskKind::dashboard(const Task&, nlohmann::json&) const {}
 
 }  // namespace percept::server
