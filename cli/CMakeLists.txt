@@ -29,6 +29,9 @@ foreach(entry ${percept_parts})
 endforeach()
 # The PostgreSQL store module (percept-store-postgresql.so) takes its percept symbols from here.
 set_target_properties(percept-server PROPERTIES ENABLE_EXPORTS ON)
+# `percept analyze` runs the task kinds' analysis hooks (percept/analysis/kind_analysis.hpp),
+# which live with the kinds: percept-analysis links them (no database or HTTP library).
+target_link_libraries(percept-analysis PRIVATE percept_task_kinds)
 
 # `cmake --install build/release [--prefix DIR]`: the binary, its part executables and modules
 # (libexec/percept), the participant pages and dashboard (found by `percept serve` in

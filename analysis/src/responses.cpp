@@ -44,28 +44,9 @@ std::vector<std::vector<std::string>> read_ranking(const json& r, const Place& a
   return out;
 }
 
-// A forced choice's `choices`: the pairs as shown and the item chosen of each.
-std::vector<Choice> read_choices(const json& c, const Place& at) {
-  if (!c.is_array()) at.fail("expected a list of {\"left\", \"right\", \"chosen\"}");
-  std::vector<Choice> out;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const Place cat = at.at(i);
-    if (!c[i].is_object()) cat.fail("expected {\"left\", \"right\", \"chosen\"}");
-    const auto item = [&](const char* key) {
-      if (!c[i].contains(key)) cat.at(key).fail("missing");
-      return string_of(c[i][key], cat.at(key));
-    };
-    Choice choice{item("left"), item("right"), item("chosen")};
-    if (choice.chosen != choice.left && choice.chosen != choice.right)
-      cat.at("chosen").fail("must be its left or right item");
-    out.push_back(std::move(choice));
-  }
-  return out;
-}
-
-// The analysed trial: the envelope's fields and the kind's own (`criterion`, `ranking`,
-// `choices`). A ranking needs its ranking, a forced choice its choices; a trial without a type
-// (a hand-written file) one of them.
+// The analysed trial: the envelope's fields and those of a ranking (`criterion`, `ranking`); a
+// trial without a type (a hand-written file) is a ranking. Another kind's fields are kept for
+// its analysis hook to read (kind_analysis.hpp).
 Trial read_trial(const responses::Trial& t, const Place& at) {
   Trial trial;
   trial.task = t.task;
@@ -74,21 +55,18 @@ Trial read_trial(const responses::Trial& t, const Place& at) {
   trial.position = t.position;
   trial.client_ms = t.client_duration_ms;
   trial.server_ms = t.server_duration_ms;
+  trial.fields = t.fields;
+  trial.source = at.where;
+  trial.path = at.path;
   const json& f = t.fields;
   if (f.contains("criterion") && !f["criterion"].is_null())
     trial.criterion = string_of(f["criterion"], at.at("criterion"));
-  const bool ranks = t.type == "column_ranking" || t.type == "row_ranking";
-  const bool chooses = t.type == "forced_choice";
+  const bool ranks = t.type.empty() || t.type == "column_ranking" || t.type == "row_ranking";
   if (f.contains("ranking"))
     trial.ranking = read_ranking(f["ranking"], at.at("ranking"));
   else if (ranks)
-    at.at("ranking").fail("missing");
-  if (f.contains("choices"))
-    trial.choices = read_choices(f["choices"], at.at("choices"));
-  else if (chooses)
-    at.at("choices").fail("missing");
-  if (t.type.empty() && !f.contains("ranking") && !f.contains("choices"))
-    at.fail("missing \"ranking\" (or \"choices\" for a forced choice)");
+    at.at("ranking").fail(t.type.empty() ? "missing (a trial without a type is a ranking)"
+                                         : "missing");
   return trial;
 }
 

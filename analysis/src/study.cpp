@@ -10,8 +10,8 @@
 
 #include "percept/analysis/case_v.hpp"
 #include "percept/analysis/correlation.hpp"
-#include "percept/analysis/forced_choice.hpp"
 #include "percept/analysis/input.hpp"
+#include "percept/analysis/kind_analysis.hpp"
 #include "percept/analysis/normality.hpp"
 #include "percept/analysis/plackett_luce.hpp"
 #include "percept/analysis/plan.hpp"
@@ -451,7 +451,19 @@ formats::results::Document analyze_study(const std::vector<Participant>& partici
                               : t.server_ms ? *t.server_ms / 1000
                                             : std::nan(""));
     }
-  if (tasks.empty()) throw RuntimeError("the responses hold no ranking trial to analyse");
+  // The task kinds' own blocks (kind_analysis.hpp), each under its kind's name.
+  std::map<std::string, json> kind_blocks;
+  const KindAnalysisInput input{included, [&manifest](const std::string& id) {
+                                  const auto it = manifest.find(id);
+                                  return it != manifest.end() ? display_label(it->second) : id;
+                                }};
+  std::string readers = "ranking";
+  for (const auto& hook : kind_analyses()) {
+    readers += " or " + hook.kind;
+    if (json block = hook.summarise(input); !block.is_null()) kind_blocks[hook.kind] = block;
+  }
+  if (tasks.empty() && kind_blocks.empty())
+    throw RuntimeError("the responses hold no " + readers + " trial to analyse");
   std::sort(task_order.begin(), task_order.end());
   if (!o.task_order.empty()) {  // the study's order first, then the others alphabetically
     auto rank = [&](const std::string& id) {
@@ -495,9 +507,7 @@ formats::results::Document analyze_study(const std::vector<Participant>& partici
     for (std::size_t i = 0; i < t.items.size(); ++i)
       if (t.external[i]) external.emplace(t.groups[i], t.labels[i]);
   for (const auto& [group, label] : external) out.external_methods.push_back({group, label});
-  // The forced-choice kind's hook (forced_choice.hpp): present only when the study has some.
-  const json choices = forced_choice_summary(included);
-  if (!choices["tasks"].empty()) out.kind_blocks["forced_choice"] = choices;
+  out.kind_blocks = std::move(kind_blocks);
   return out;
 }
 

@@ -29,17 +29,21 @@ percept_add_test(analysis_chapter11_report_test LABELS integration
                  SOURCES chapter11_report_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
 add_dependencies(analysis_chapter11_report_test percept)
-# The forced-choice analysis hook (binomial test vs scipy, counts, Case V).
+# The forced-choice analysis hook (binomial test vs scipy, counts, Case V, results.json and
+# report.html of a study of forced choices only), from the kind's file.
 percept_add_test(analysis_forced_choice_test LABELS unit SOURCES forced_choice_test.cpp
-                 LIBS percept_analysis nlohmann_json::nlohmann_json)
+                 LIBS percept_analysis percept_task_kinds nlohmann_json::nlohmann_json)
 # The results schema: analyze's outputs byte-identical to the goldens, and the report and tables
 # rendered from results read back from results.json (tests/fixtures/analysis/results).
 percept_add_test(analysis_results_golden_test LABELS integration SOURCES results_golden_test.cpp)
 add_dependencies(analysis_results_golden_test percept)
 percept_add_test(analysis_results_report_test LABELS unit SOURCES results_report_test.cpp
-                 LIBS percept_analysis nlohmann_json::nlohmann_json)
+                 LIBS percept_analysis percept_task_kinds nlohmann_json::nlohmann_json)
 # The responses export as `percept analyze` reads it (formats/responses.hpp): errors name the
 # JSON path.
 percept_add_test(analysis_responses_test LABELS integration SOURCES responses_test.cpp
                  LIBS percept_analysis nlohmann_json::nlohmann_json)
 add_dependencies(analysis_responses_test percept)
+percept_add_test(analysis_forced_choice_cli_test LABELS integration
+                 SOURCES forced_choice_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(analysis_forced_choice_cli_test percept)

@@ -33,9 +33,10 @@ TEST(AnalysisResponses, BadKeysFailNamingTheJsonPath) {
   EXPECT_EQ(error_of(R"({"participant":"P1","trials":[{"task":"S1","type":"row_ranking"}]})"),
             "r.jsonl: line 1: trials[0].ranking: missing");
   EXPECT_EQ(error_of(R"({"participant":"P1","trials":[{"task":"S1"}]})"),
-            "r.jsonl: line 1: trials[0]: missing \"ranking\" (or \"choices\" for a forced choice)");
+            "r.jsonl: line 1: trials[0].ranking: missing (a trial without a type is a ranking)");
+  // Another kind's fields are its analysis hook's to check (forced_choice_test.cpp).
   EXPECT_EQ(error_of(R"({"participant":"P1","trials":[{"task":"S1","type":"forced_choice"}]})"),
-            "r.jsonl: line 1: trials[0].choices: missing");
+            "(accepted)");
   // Old: not excluded.
   EXPECT_EQ(error_of(R"({"participant":"P1","exclude":"yes"})"),
             "r.jsonl: line 1: exclude: expected true or false, got \"yes\"");

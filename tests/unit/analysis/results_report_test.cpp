@@ -1,12 +1,14 @@
 // The report and the CSV tables come from the typed results alone: read back from a golden
 // results.json (formats::results::from_json), the results give the golden report.html and
-// tables byte for byte, and results.json itself again.
+// tables byte for byte, and results.json itself again. The task kinds' hooks are registered as
+// percept-analysis registers them (their report sections read their results.json blocks).
 #include <random>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "percept/analysis/study.hpp"
+#include "percept/server/task_kind.hpp"
 #include "results_golden.hpp"
 
 namespace fs = std::filesystem;
@@ -16,6 +18,7 @@ using percept::test::results_fixtures;
 using percept::test::slurp;
 
 TEST(ResultsReport, RenderedFromTheReadResults) {
+  percept::server::register_kind_analyses();
   std::random_device rd;
   const fs::path dir =
       fs::temp_directory_path() / ("percept-results-report-" + std::to_string(rd()));

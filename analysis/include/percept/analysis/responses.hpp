@@ -10,17 +10,17 @@
 
 namespace percept::analysis {
 
-// One pair of a forced choice (forced_choice): the items as shown and the one chosen.
-struct Choice {
-  std::string left, right, chosen;
-};
-
 struct Trial {
   std::string task, type, criterion, trial_id;
   int position = 0;  // 1-based place of the task in the participant's sequence
   std::vector<std::vector<std::string>> ranking;  // groups of tied item ids, first = position 1
-  std::vector<Choice> choices;                    // a forced choice's pairs, in the order shown
   std::optional<double> client_ms, server_ms;
+  // The kind's own fields as exported (formats/responses.hpp Trial::fields): what a ranking
+  // has is read above; another kind's analysis hook (kind_analysis.hpp) reads its own and
+  // fails through formats::responses::fail(source, path + ".<key>", ...).
+  nlohmann::json fields = nlohmann::json::object();
+  std::string source;  // "<file>: line N", for errors
+  std::string path;    // "trials[k]"
 };
 
 struct Participant {

@@ -1,8 +1,11 @@
 // The one table of task kinds (docs/architecture.md "Adding a task kind"): a new kind is its own
-// file in this folder, defining `const TaskKind& NAME_kind()`, and one line in each list below.
+// file in this folder, defining `const TaskKind& NAME_kind()` (with its analysis hook, if any,
+// returned by its analysis()), and one line in each list below.
 #include "percept/server/task_kind.hpp"
 
 #include <stdexcept>
+
+#include "percept/analysis/kind_analysis.hpp"
 
 namespace percept::server {
 namespace kinds {
@@ -32,11 +35,19 @@ const TaskKind& task_kind(std::string_view name) {
   throw std::out_of_range(std::string("no task kind '").append(name).append("'"));
 }
 
-// The defaults of the optional hooks: no per-participant presentation, nothing more stored.
+void register_kind_analyses() {
+  for (const TaskKind* kind : task_kinds())
+    if (const analysis::KindAnalysis* hook = kind->analysis())
+      analysis::register_kind_analysis(*hook);
+}
+
+// The defaults of the optional hooks: no per-participant presentation, nothing more stored or
+// shown on the dashboard.
 nlohmann::json TaskKind::assign(const Task&, const nlohmann::json&, std::mt19937_64&) const {
   return nullptr;
 }
 void TaskKind::stored_info(const Task&, const nlohmann::json&, const std::string&,
                            nlohmann::json&) const {}
+void TaskKind::dashboard(const Task&, nlohmann::json&) const {}
 
 }  // namespace percept::server
