@@ -173,6 +173,33 @@ TEST(ForcedChoiceAnalysis, AStudyOfChoicesOnlyIsAnalysedAndReported) {
     EXPECT_EQ(html.find(ranking), std::string::npos) << "a ranking section: " << ranking;
 }
 
+// x beats y, y beats z and x beats z, each 8-4: by symmetry y sits at 0 on the scale, which
+// the fit gives as rounding noise (about 1e-17); the report shows 0, not "2.016e-17".
+TEST(ForcedChoiceAnalysis, TheMiddleOfASymmetricScaleReadsAsZero) {
+  forced_choice_hook();
+  std::vector<Participant> people(12);
+  for (std::size_t j = 0; j < people.size(); ++j) {
+    people[j].id = "P" + std::to_string(j);
+    people[j].status = "completed";
+    Trial t;
+    t.task = "pairs";
+    t.type = "forced_choice";
+    t.position = 1;
+    const bool first_wins = j < 8;
+    add_choice(t, "x", "y", first_wins ? "x" : "y");
+    add_choice(t, "y", "z", first_wins ? "y" : "z");
+    add_choice(t, "x", "z", first_wins ? "x" : "z");
+    people[j].trials.push_back(t);
+  }
+  const auto results = analyze_study(people, {}, {}, {});
+  const auto& cv = results.kind_blocks.at("forced_choice")["tasks"][0]["case_v"];
+  ASSERT_EQ(cv["items"][1], "y");
+  EXPECT_LT(std::abs(cv["scale_jod"][1].get<double>()), 1e-9);
+  const std::string html = render_report_html(results);
+  EXPECT_NE(html.find("<tr><td>y</td><td>0</td><td>0</td>"), std::string::npos);
+  EXPECT_EQ(html.find("e-1"), std::string::npos) << "no rounding noise is shown";
+}
+
 // The hook reads its own fields (the responses reader keeps them): a bad one names the file, line
 // and JSON path.
 TEST(ForcedChoiceAnalysis, BadChoicesFailNamingTheJsonPath) {
