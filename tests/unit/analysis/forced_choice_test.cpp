@@ -5,6 +5,7 @@
 // choices, and its report section.
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -99,18 +100,29 @@ TEST(ForcedChoiceAnalysis, CountsEachPairTheSideAndScalesTheItems) {
   EXPECT_TRUE(forced_choice_summary({}).is_null()) << "no choices: no results.json block";
 }
 
-// Twelve judges of the pairs x–y, x–z and y–z: x beats y 10-2, x beats z 12-0, y beats z 7-5;
-// the left item is chosen 9 times of 36 (2 + 0 + 2 + 5: a side bias).
-std::vector<Participant> choices_only() {
-  std::vector<Participant> people(12);
-  for (std::size_t j = 0; j < people.size(); ++j) {
+// `n` completed judges with one forced-choice trial each (task "pairs"), whose choices
+// `choose(trial, judge)` adds.
+std::vector<Participant> judges(std::size_t n, const std::string& criterion,
+                                const std::function<void(Trial&, std::size_t)>& choose) {
+  std::vector<Participant> people(n);
+  for (std::size_t j = 0; j < n; ++j) {
     people[j].id = "P" + std::to_string(j);
     people[j].status = "completed";
     Trial t;
     t.task = "pairs";
     t.type = "forced_choice";
-    t.criterion = "temporal_coherence";
+    t.criterion = criterion;
     t.position = 1;
+    choose(t, j);
+    people[j].trials.push_back(t);
+  }
+  return people;
+}
+
+// Twelve judges of the pairs x–y, x–z and y–z: x beats y 10-2, x beats z 12-0, y beats z 7-5;
+// the left item is chosen 9 times of 36 (2 + 0 + 2 + 5: a side bias).
+std::vector<Participant> choices_only() {
+  return judges(12, "temporal_coherence", [](Trial& t, std::size_t j) {
     // The right item is the one chosen, except where y beats z on the left (judges 0 and 1).
     add_choice(t, "y", "x", j < 10 ? "x" : "y");
     add_choice(t, "z", "x", "x");
@@ -118,9 +130,7 @@ std::vector<Participant> choices_only() {
       add_choice(t, "y", "z", "y");
     else
       add_choice(t, "z", "y", j < 7 ? "y" : "z");
-    people[j].trials.push_back(t);
-  }
-  return people;
+  });
 }
 
 // A study of forced choices only is analysed: its block, no ranking task, and the report shows
@@ -177,20 +187,12 @@ TEST(ForcedChoiceAnalysis, AStudyOfChoicesOnlyIsAnalysedAndReported) {
 // the fit gives as rounding noise (about 1e-17); the report shows 0, not "2.016e-17".
 TEST(ForcedChoiceAnalysis, TheMiddleOfASymmetricScaleReadsAsZero) {
   forced_choice_hook();
-  std::vector<Participant> people(12);
-  for (std::size_t j = 0; j < people.size(); ++j) {
-    people[j].id = "P" + std::to_string(j);
-    people[j].status = "completed";
-    Trial t;
-    t.task = "pairs";
-    t.type = "forced_choice";
-    t.position = 1;
+  const auto people = judges(12, "", [](Trial& t, std::size_t j) {
     const bool first_wins = j < 8;
     add_choice(t, "x", "y", first_wins ? "x" : "y");
     add_choice(t, "y", "z", first_wins ? "y" : "z");
     add_choice(t, "x", "z", first_wins ? "x" : "z");
-    people[j].trials.push_back(t);
-  }
+  });
   const auto results = analyze_study(people, {}, {}, {});
   const auto& cv = results.kind_blocks.at("forced_choice")["tasks"][0]["case_v"];
   ASSERT_EQ(cv["items"][1], "y");
