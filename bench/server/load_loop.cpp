@@ -9,9 +9,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 

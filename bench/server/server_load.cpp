@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "../../tests/unit/server/study_client.hpp"
+#include "../load_average.hpp"
 #include "load_loop.hpp"
 
 namespace {
@@ -69,14 +70,6 @@ double own_cpu_seconds() {
          static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
-// The 1, 5 and 15 minute load averages (other work on a shared machine shows here).
-std::string load_average() {
-  std::istringstream in(slurp("/proc/loadavg"));
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return one + " " + five + " " + fifteen;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -109,7 +102,7 @@ int main(int argc, char** argv) {
   nlohmann::json report = {{"fsync_commit_ms", fsync_commit_ms(work)},
                            {"raw_fsyncs_per_s", raw_fsyncs_per_s(work)},
                            {"levels", nlohmann::json::array()}};
-  report["load_average_at_start"] = load_average();
+  report["load_average_at_start"] = percept::bench::load_average();
   std::printf("load average %s; raw fsync: %.0f/s; one synchronous=FULL SQLite commit: %.2f ms\n",
               report["load_average_at_start"].get<std::string>().c_str(),
               report["raw_fsyncs_per_s"].get<double>(), report["fsync_commit_ms"].get<double>());
@@ -186,7 +179,7 @@ int main(int argc, char** argv) {
     report["levels"].push_back(level);
   }
   server.stop(SIGTERM);
-  report["load_average_at_end"] = load_average();
+  report["load_average_at_end"] = percept::bench::load_average();
   std::printf("load average at the end %s\n",
               report["load_average_at_end"].get<std::string>().c_str());
   std::cout << report.dump(2) << std::endl;

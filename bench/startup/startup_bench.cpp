@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "../load_average.hpp"
 #include "gray_png.hpp"
 
 extern char** environ;
@@ -111,13 +112,6 @@ Result measure(const std::string& exe, const Command& c, int runs, const fs::pat
           count_libraries(exe, c.args, scratch)};
 }
 
-std::string load_average() {
-  std::ifstream in("/proc/loadavg");
-  std::string one, five, fifteen;
-  in >> one >> five >> fifteen;
-  return one + " " + five + " " + fifteen;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -154,8 +148,8 @@ int main(int argc, char** argv) {
        40,
        0}};
 
-  std::cout << "load average before: " << load_average() << "; " << runs << " runs each, "
-            << sysconf(_SC_NPROCESSORS_ONLN) << " CPUs\n";
+  std::cout << "load average before: " << percept::bench::load_average() << "; " << runs
+            << " runs each, " << sysconf(_SC_NPROCESSORS_ONLN) << " CPUs\n";
   std::printf("%-36s %-9s %9s %9s %9s %9s %10s %9s %5s\n", "command", "binary", "median ms",
               "p90 ms", "goal ms", "cpu ms", "max RSS MB", "goal MB", "libs");
   for (const auto& c : commands) {
@@ -169,7 +163,7 @@ int main(int argc, char** argv) {
                   r.libraries);
     }
   }
-  std::cout << "load average after: " << load_average() << '\n';
+  std::cout << "load average after: " << percept::bench::load_average() << '\n';
   fs::remove_all(scratch);
   return 0;
 }
