@@ -28,13 +28,15 @@ const std::vector<KindAnalysis>& kind_analyses() { return registered(); }
 
 std::string html_escape(const std::string& text) { return formats::svg::escape(text); }
 
-std::string html_number(const nlohmann::json& value, int digits) {
-  if (!value.is_number()) return "–";
-  const double x = value.get<double>();
+std::string html_number(double x, int digits) {
   if (!std::isfinite(x)) return "–";
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.*g", digits, x);
   return buf;
+}
+
+std::string html_number(const nlohmann::json& value, int digits) {
+  return value.is_number() ? html_number(value.get<double>(), digits) : "–";
 }
 
 }  // namespace percept::analysis

@@ -38,12 +38,8 @@ void clipped_line(svg::Plot& p, double a, double b, double x0, double x1, double
   if (x1 > x0) p.line(x0, a + b * x0, x1, a + b * x1, color, 1.2, dash);
 }
 
-std::string f(double x, int digits = 4) {
-  if (!std::isfinite(x)) return "–";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
+// A number as the report prints it (the kinds' sections print theirs the same way).
+std::string f(double x, int digits = 4) { return html_number(x, digits); }
 
 std::string f_p(const res::Concordance& w) {
   if (w.p == 0 && std::isfinite(w.log10_p)) return "10<sup>" + f(w.log10_p, 5) + "</sup>";

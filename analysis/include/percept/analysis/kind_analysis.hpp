@@ -46,6 +46,7 @@ const std::vector<KindAnalysis>& kind_analyses();
 // For a section to read like the rest of the report: text escaped for HTML, and a number with
 // `digits` significant digits ("–" when it is not a finite number), as the report prints them.
 std::string html_escape(const std::string& text);
+std::string html_number(double value, int digits = 4);
 std::string html_number(const nlohmann::json& value, int digits = 4);
 
 }  // namespace percept::analysis
