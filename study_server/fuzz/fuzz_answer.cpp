@@ -8,19 +8,27 @@
 #include <string_view>
 #include <vector>
 
+#include "percept/server/kinds/criteria_form.hpp"
+#include "percept/server/kinds/questionnaire.hpp"
+#include "percept/server/kinds/ranking.hpp"
 #include "percept/server/validation.hpp"
 
 namespace {
 
+// A task of each kind with its own fields set (the forced choice's pairs come from its parse:
+// without them it checks against an empty list of pairs).
 percept::server::Task make_task(const percept::server::TaskKind* kind) {
-  percept::server::Task t;
+  using namespace percept::server;
+  Task t;
   t.id = "S1";
   t.kind = kind;
-  t.max_per_column = 3;
   t.items = {"a", "b", "c", "d", "e", "f"};
-  t.criteria = {"contrast", "sharpness", "scale"};
-  t.questions = {{"confidence", "choice", {}, {"low", "high"}, true},
-                 {"comments", "text", {}, {}, false}};
+  if (kind->ranks_items()) t.spec = RankingSpec{.max_per_column = 3};
+  if (kind->name() == "criteria_form")
+    t.spec = CriteriaFormSpec{.criteria = {"contrast", "sharpness", "scale"}};
+  if (kind->name() == "questionnaire")
+    t.spec = QuestionnaireSpec{{{"confidence", "choice", {}, {{"low", {}}, {"high", {}}}, true},
+                                {"comments", "text", {}, {}, false}}};
   return t;
 }
 

@@ -14,6 +14,7 @@
 #include "percept/analysis/study.hpp"
 #include "percept/server/assignment.hpp"
 #include "percept/server/export.hpp"
+#include "percept/server/kinds/ranking.hpp"
 #include "percept/server/sqlite_store.hpp"
 #include "percept/server/study.hpp"
 
@@ -32,8 +33,8 @@ server::Study make_study() {
     t.criterion = id;
     t.items = {std::string(id) + "-a", std::string(id) + "-b", std::string(id) + "-c",
                std::string(id) + "-d", std::string(id) + "-e"};
-    t.end_first = {{"en", "most coherent"}, {"fr", "le plus cohérent"}};
-    t.end_last = {{"en", "least coherent"}};
+    t.spec = server::RankingSpec{.end_first = {{"en", "most coherent"}, {"fr", "le plus cohérent"}},
+                                 .end_last = {{"en", "least coherent"}}};
     s.tasks.push_back(t);
   }
   s.conditions.push_back({"only", {"coherence", "continuity"}});

@@ -10,6 +10,7 @@
 #include "percept/core/errors.hpp"
 #include "percept/server/assignment.hpp"
 #include "percept/server/export.hpp"
+#include "percept/server/kinds/criteria_form.hpp"
 #include "percept/server/sqlite_store.hpp"
 #include "percept/server/study.hpp"
 #include "server_process.hpp"
@@ -31,7 +32,7 @@ Study two_condition_study() {
   Task c;
   c.id = "criteria-S2";
   c.kind = &task_kind("criteria_form");
-  c.criteria_for = "S2";
+  c.spec = CriteriaFormSpec{.criteria_for = "S2"};
   c.items = b.items;
   s.tasks = {a, b, c};
   s.conditions = {{"S1-S2", {"S1", "S2", "criteria-S2"}}, {"S2-S1", {"S2", "S1"}}};

@@ -22,6 +22,7 @@
 
 #include "percept/server/assignment.hpp"
 #include "percept/server/export.hpp"
+#include "percept/server/kinds/criteria_form.hpp"
 #include "percept/server/store.hpp"
 #include "percept/server/study.hpp"
 
@@ -76,7 +77,7 @@ class StoreConformance : public ::testing::TestWithParam<StoreFactory> {
     server::Task c;
     c.id = "criteria-S2";
     c.kind = &server::task_kind("criteria_form");
-    c.criteria_for = "S2";
+    c.spec = server::CriteriaFormSpec{.criteria_for = "S2"};
     c.items = b.items;
     s.tasks = {a, b, c};
     s.conditions = {{"S1-S2", {"S1", "S2", "criteria-S2"}}, {"S2-S1", {"S2", "S1"}}};

@@ -6,6 +6,8 @@
 #include <functional>
 
 #include "percept/core/errors.hpp"
+#include "percept/server/kinds/questionnaire.hpp"
+#include "percept/server/kinds/ranking.hpp"
 #include "percept/server/study.hpp"
 #include "server_process.hpp"
 
@@ -59,7 +61,7 @@ TEST(StudyTemplates, ThesisStudiesLoad) {
   const Study frac = load_template("fractalization.study.json", dir / "frac");
   EXPECT_EQ(frac.conditions.size(), 2u);
   EXPECT_EQ(frac.task("S1").items.size(), 10u);
-  EXPECT_EQ(frac.task("S2").max_per_column, 3);
+  EXPECT_EQ(spec_of<RankingSpec>(frac.task("S2")).max_per_column, 3);
   const Study part1 = load_template("regions-part1.study.json", dir / "p1");
   const Study part2 = load_template("regions-part2.study.json", dir / "p2");
   int rankings1 = 0, rankings2 = 0;
@@ -69,7 +71,7 @@ TEST(StudyTemplates, ThesisStudiesLoad) {
   EXPECT_EQ(rankings2, 4);  // and 4 in the second, with pleasantness
   EXPECT_EQ(part2.task("pleasantness-1").criterion, "pleasantness");
   for (const Study* s : {&part1, &part2}) {  // Appendix C's flatness figure, made by the renderer
-    const Task& flat = s->task(s == &part1 ? "flatness-1" : "flatness-3");
+    const auto& flat = spec_of<RankingSpec>(s->task(s == &part1 ? "flatness-1" : "flatness-3"));
     ASSERT_EQ(flat.examples.size(), 2u);
     EXPECT_EQ(flat.examples[0].item, "example-flat");
     EXPECT_EQ(flat.examples[1].caption.at("en"),
@@ -111,14 +113,14 @@ TEST(StudyTemplates, BadDefinitionsAreRefusedWithTheirPlace) {
 TEST(StudyTemplates, DisplayEndsCatchAndExamplesAreChecked) {
   const fs::path dir = test::temp_dir("badstudy15");
   const Study good = load_template("regions-part2.study.json", dir);
-  EXPECT_EQ(good.task("flatness-3").end_first.at("fr"), "la moins plate");
-  EXPECT_EQ(good.task("pleasantness-1").end_last.at("en"), "most pleasant");
+  EXPECT_EQ(spec_of<RankingSpec>(good.task("flatness-3")).end_first.at("fr"), "la moins plate");
+  EXPECT_EQ(spec_of<RankingSpec>(good.task("pleasantness-1")).end_last.at("en"), "most pleasant");
   EXPECT_EQ(good.display.scale, 1);
   EXPECT_FALSE(good.display.phones);  // the thesis studies ask for a computer
   EXPECT_EQ(good.display.min_viewport[0], 1312);
   EXPECT_FALSE(good.log_events);
   // One confidence question per criterion, each option labelled in both languages.
-  const auto& questions = good.task("questionnaire").questions;
+  const auto& questions = spec_of<QuestionnaireSpec>(good.task("questionnaire")).questions;
   ASSERT_GE(questions.size(), 4u);
   EXPECT_EQ(questions[0].id, "confidence_flatness");
   EXPECT_EQ(questions[3].id, "confidence_pleasantness");
@@ -191,8 +193,10 @@ TEST(StudyTemplates, DisplayEndsCatchAndExamplesAreChecked) {
   std::ofstream(dir / "study.json") << def.dump(1);
   const Study loaded = load_study(dir);
   EXPECT_TRUE(loaded.task("flatness-3").practice);
-  EXPECT_EQ(loaded.task("flatness-3").catch_trial->tolerance, 1);
-  EXPECT_EQ(loaded.task("flatness-3").catch_trial->expected[0].size(), 2u);
+  const auto& caught = spec_of<RankingSpec>(loaded.task("flatness-3")).catch_trial;
+  ASSERT_TRUE(caught);
+  EXPECT_EQ(caught->tolerance, 1);
+  EXPECT_EQ(caught->expected[0].size(), 2u);
   EXPECT_EQ(loaded.display.min_viewport[0], 1366);
   EXPECT_FALSE(loaded.display.phones);
   EXPECT_TRUE(loaded.log_events);

@@ -2,6 +2,9 @@
 // most k per column, strict orders for row rankings, well-formed criteria and questionnaires.
 #include <gtest/gtest.h>
 
+#include "percept/server/kinds/criteria_form.hpp"
+#include "percept/server/kinds/questionnaire.hpp"
+#include "percept/server/kinds/ranking.hpp"
 #include "percept/server/validation.hpp"
 
 namespace percept::server {
@@ -11,7 +14,7 @@ Task column_task() {
   Task t;
   t.id = "S1";
   t.kind = &task_kind("column_ranking");
-  t.max_per_column = 3;
+  t.spec = RankingSpec{.max_per_column = 3};
   t.items = {"a", "b", "c", "d", "e"};
   return t;
 }
@@ -63,7 +66,7 @@ TEST(Validation, CriteriaForm) {
   Task t;
   t.kind = &task_kind("criteria_form");
   t.items = {"a", "b"};
-  t.criteria = {"contrast", "sharpness", "scale"};
+  t.spec = CriteriaFormSpec{.criteria = {"contrast", "sharpness", "scale"}};
   const auto out = validate_payload(
       t,
       {{"criteria",
@@ -91,8 +94,8 @@ TEST(Validation, CriteriaForm) {
 TEST(Validation, Questionnaire) {
   Task t;
   t.kind = &task_kind("questionnaire");
-  t.questions = {{"confidence", "choice", {}, {{"low", {}}, {"high", {}}}, true},
-                 {"comments", "text", {}, {}, false}};
+  t.spec = QuestionnaireSpec{{{"confidence", "choice", {}, {{"low", {}}, {"high", {}}}, true},
+                              {"comments", "text", {}, {}, false}}};
   EXPECT_EQ(status_of(t, {{"answers", {{"confidence", "high"}}}}), 200);
   EXPECT_EQ(status_of(t, {{"answers", {{"comments", "fine"}}}}), 422);     // required
   EXPECT_EQ(status_of(t, {{"answers", {{"confidence", "maybe"}}}}), 422);  // not an option

@@ -24,53 +24,30 @@ using LocalText = std::map<std::string, std::string>;
 using StimulusFile = formats::ManifestFile;
 using Stimulus = formats::ManifestItem;
 
-struct Question {
-  std::string id;
-  std::string kind;  // choice, text
-  LocalText label;
-  struct Option {
-    std::string value;  // what the export stores
-    LocalText label;    // what the participant reads
-  };
-  std::vector<Option> options;  // choice
-  bool required = false;
-};
-
-// An attention trial: a ranking task whose answer should match a known order.
-struct CatchTrial {
-  std::vector<std::vector<std::string>> expected;  // groups = ties, every item once
-  int tolerance = 0;  // the most discordant pairs an answer may have and still pass
-};
-
-// A still shown with a task (and on the instructions page), e.g. Appendix C's flatness figure.
-struct Example {
-  std::string item;  // a still item of the manifest
-  LocalText caption;
-};
-
-// A task of the study. Its kind (task_kind.hpp) reads, shows, checks and exports it; the fields
-// below the prompt are those of the first four kinds, a later kind keeps its own in `spec`.
+// A task of the study. Its kind (task_kind.hpp) reads, shows, checks and exports it; what
+// every kind may use is here, a kind's own fields are in `spec` (typed in the kind's header,
+// e.g. kinds/ranking.hpp, read through spec_of).
 struct Task {
   std::string id;
   const TaskKind* kind = nullptr;  // never null once loaded
   std::string criterion;           // what is judged ("distortion", "flatness", ...); "" for forms
   LocalText prompt;
-  std::vector<std::string> items;  // ranking tasks; criteria_form: the items of criteria_for
-  int max_per_column = 1;          // column_ranking: at most this many tied items per column
-  bool shuffle = true;             // ranking tasks: items start in a per-participant random order
-  std::string criteria_for;        // criteria_form: the ranking task whose items it asks about
-  std::vector<std::string> criteria;  // criteria_form: the check boxes
-  std::vector<Question> questions;    // questionnaire
-  // Ranking tasks only:
-  LocalText end_first, end_last;  // the words of position 1 and of the last position
-  bool practice = false;          // shown and stored like any task, flagged in the export
-  std::optional<CatchTrial> catch_trial;
-  std::vector<Example> examples;
-  std::any spec;  // a kind's own fields (its file defines their type)
+  std::vector<std::string> items;  // the items shown (criteria_form: those of the ranking)
+  bool shuffle = true;             // items start in a per-participant random order
+  bool practice = false;           // shown and stored like any task, flagged in the export
+  std::any spec;                   // the kind's own fields
 
   std::string type() const { return std::string(kind->name()); }
   bool is_ranking() const { return kind->ranks_items(); }
 };
+
+// The kind's own fields of `task`. A task whose spec was never set reads as the kind's
+// defaults; a spec of another type is a programming error (std::bad_any_cast).
+template <class Spec>
+const Spec& spec_of(const Task& task) {
+  static const Spec defaults{};
+  return task.spec.has_value() ? std::any_cast<const Spec&>(task.spec) : defaults;
+}
 
 struct Condition {
   std::string id;

@@ -1,5 +1,6 @@
 // criteria_form: after a ranking, per item the check boxes of the criteria the participant
 // used, and a free text. Its study.json keys: criteria_for (a ranking task before it), criteria.
+#include "percept/server/kinds/criteria_form.hpp"
 #include "kind_support.hpp"
 #include "percept/server/store.hpp"
 
@@ -12,19 +13,21 @@ class CriteriaFormKind : public TaskKind {
   std::string_view answer_key() const override { return "criteria"; }
 
   void parse(config::Node& t, Task& task, const Study& study) const override {
-    task.criteria_for = t.string("criteria_for");
-    task.criteria = read_strings(t, "criteria");
-    const Task* ranked = study.find_task(task.criteria_for);
+    CriteriaFormSpec spec;
+    spec.criteria_for = t.string("criteria_for");
+    spec.criteria = read_strings(t, "criteria");
+    const Task* ranked = study.find_task(spec.criteria_for);
     if (!ranked || !ranked->is_ranking())
       t.fail_at("criteria_for", "must name a ranking task defined before it");
     task.items = ranked->items;
+    task.spec = std::move(spec);
   }
 
   // The items in the order the participant ranked them in (assigned before the other kinds).
   nlohmann::json assign(const Task& task, const nlohmann::json& orders,
                         std::mt19937_64&) const override {
-    return orders.contains(task.criteria_for) ? orders[task.criteria_for]
-                                              : nlohmann::json(task.items);
+    const std::string& ranked = spec_of<CriteriaFormSpec>(task).criteria_for;
+    return orders.contains(ranked) ? orders[ranked] : nlohmann::json(task.items);
   }
 
   void page(const Task& task, const nlohmann::json& order, const PageContext& ctx,
@@ -33,7 +36,7 @@ class CriteriaFormKind : public TaskKind {
     for (const auto& id : order.is_array() ? id_list(order) : task.items)
       list.push_back(ctx.item_json(id));
     t["items"] = list;
-    t["criteria"] = task.criteria;
+    t["criteria"] = spec_of<CriteriaFormSpec>(task).criteria;
   }
 
   nlohmann::json check(const Task& task, const nlohmann::json&,
@@ -45,7 +48,7 @@ class CriteriaFormKind : public TaskKind {
       const auto& entry = criteria.at(item);
       if (!entry.is_object()) bad("the criteria of '" + item + "' must be an object");
       nlohmann::json e = nlohmann::json::object();
-      for (const auto& c : task.criteria) {
+      for (const auto& c : spec_of<CriteriaFormSpec>(task).criteria) {
         const auto it = entry.find(c);
         if (it == entry.end()) {
           e[c] = false;

@@ -45,7 +45,7 @@ nlohmann::json to_json(const std::vector<Pair>& pairs) {
 }
 // [[a, b], ...] as the study lists them.
 nlohmann::json as_listed(const Task& task) {
-  return to_json(std::any_cast<const ForcedChoiceSpec&>(task.spec).pairs);
+  return to_json(spec_of<ForcedChoiceSpec>(task).pairs);
 }
 
 // One pair as the page showed it and the item chosen.
@@ -312,7 +312,7 @@ class ForcedChoiceKind : public TaskKind {
   // [[left, right], ...]: with shuffle, the pairs in a random order, each on random sides.
   nlohmann::json assign(const Task& task, const nlohmann::json&,
                         std::mt19937_64& rng) const override {
-    std::vector<Pair> pairs = std::any_cast<const ForcedChoiceSpec&>(task.spec).pairs;
+    std::vector<Pair> pairs = spec_of<ForcedChoiceSpec>(task).pairs;
     if (task.shuffle) {
       std::shuffle(pairs.begin(), pairs.end(), rng);
       for (auto& p : pairs)

@@ -2,6 +2,7 @@
 #include <set>
 
 #include "kind_support.hpp"
+#include "percept/server/kinds/questionnaire.hpp"
 #include "percept/server/store.hpp"
 
 namespace percept::server::kinds {
@@ -46,13 +47,15 @@ class QuestionnaireKind : public TaskKind {
   std::string_view answer_key() const override { return "answers"; }
 
   void parse(config::Node& t, Task& task, const Study& study) const override {
-    for (auto q : t.array("questions")) task.questions.push_back(read_question(q, study.languages));
+    QuestionnaireSpec spec;
+    for (auto q : t.array("questions")) spec.questions.push_back(read_question(q, study.languages));
+    task.spec = std::move(spec);
   }
 
   void page(const Task& task, const nlohmann::json&, const PageContext& ctx,
             nlohmann::json& t) const override {
     nlohmann::json qs = nlohmann::json::array();
-    for (const auto& q : task.questions) {
+    for (const auto& q : spec_of<QuestionnaireSpec>(task).questions) {
       nlohmann::json options = nlohmann::json::array();
       for (const auto& o : q.options)
         options.push_back({{"value", o.value}, {"label", text_in(o.label, ctx.language)}});
@@ -70,7 +73,7 @@ class QuestionnaireKind : public TaskKind {
     if (!answers.is_object()) bad("'answers' must be an object keyed by question id");
     nlohmann::json out = nlohmann::json::object();
     std::size_t known = 0;
-    for (const auto& q : task.questions) {
+    for (const auto& q : spec_of<QuestionnaireSpec>(task).questions) {
       const auto it = answers.find(q.id);
       if (it == answers.end() || (it->is_string() && it->get<std::string>().empty())) {
         if (q.required) invalid("question '" + q.id + "' needs an answer");

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "kind_support.hpp"
+#include "percept/server/kinds/ranking.hpp"
 #include "percept/server/store.hpp"
 #include "percept/server/validation.hpp"
 
@@ -40,15 +41,15 @@ CatchTrial read_catch(config::Node node, const Task& task) {
 }
 
 // The ranking-task keys of docs/formats.md: ends, practice, catch, examples.
-void read_ranking_extras(const Study& study, Task& task, config::Node& t) {
+void read_ranking_extras(const Study& study, Task& task, RankingSpec& spec, config::Node& t) {
   if (!t.has("ends"))
     t.fail_at("ends", "a ranking task needs \"ends\": {\"first\": {...}, \"last\": {...}}");
   auto ends = t.object("ends");
-  task.end_first = read_text(ends.object("first"), study.languages);
-  task.end_last = read_text(ends.object("last"), study.languages);
+  spec.end_first = read_text(ends.object("first"), study.languages);
+  spec.end_last = read_text(ends.object("last"), study.languages);
   ends.finish();
   task.practice = t.boolean("practice", false);
-  if (auto c = t.optional("catch")) task.catch_trial = read_catch(*c, task);
+  if (auto c = t.optional("catch")) spec.catch_trial = read_catch(*c, task);
   if (t.has("examples"))
     for (auto e : t.array("examples")) {
       Example ex;
@@ -58,7 +59,7 @@ void read_ranking_extras(const Study& study, Task& task, config::Node& t) {
       if (it->second.kind != "still") e.fail_at("item", "an example must be a still item");
       ex.caption = read_text(e.object("caption"), study.languages);
       e.finish();
-      task.examples.push_back(std::move(ex));
+      spec.examples.push_back(std::move(ex));
     }
 }
 
@@ -73,24 +74,27 @@ class RankingKind : public TaskKind {
     task.criterion = t.string("criterion");
     task.items = read_strings(t, "items");
     task.shuffle = t.boolean("shuffle", true);
-    if (columns_) task.max_per_column = static_cast<int>(t.integer("max_per_column", 3));
-    if (task.max_per_column < 1) t.fail_at("max_per_column", "must be at least 1");
+    RankingSpec spec;
+    if (columns_) spec.max_per_column = static_cast<int>(t.integer("max_per_column", 3));
+    if (spec.max_per_column < 1) t.fail_at("max_per_column", "must be at least 1");
     if (task.items.size() < 2) t.fail_at("items", "a ranking needs at least two items");
     std::set<std::string> seen;
     for (const auto& id : task.items) {
       if (!study.stimuli.count(id)) t.fail_at("items", "unknown item '" + id + "'");
       if (!seen.insert(id).second) t.fail_at("items", "item '" + id + "' appears twice");
     }
-    read_ranking_extras(study, task, t);
+    read_ranking_extras(study, task, spec, t);
+    task.spec = std::move(spec);
   }
 
   // The criterion and which end is which, in English where the study has it.
   void dashboard(const Task& task, nlohmann::json& t) const override {
+    const auto& spec = spec_of<RankingSpec>(task);
     t["criterion"] = task.criterion;
     // z > 0: ranked nearer the first position, whose words the study gives.
     t["direction"] = {{"positive_z", "ranked first"},
-                      {"first", text_in(task.end_first, "en")},
-                      {"last", text_in(task.end_last, "en")}};
+                      {"first", text_in(spec.end_first, "en")},
+                      {"last", text_in(spec.end_last, "en")}};
   }
 
   nlohmann::json assign(const Task& task, const nlohmann::json&,
@@ -103,15 +107,16 @@ class RankingKind : public TaskKind {
   void page(const Task& task, const nlohmann::json& order, const PageContext& ctx,
             nlohmann::json& t) const override {
     const std::string& lang = ctx.language;
+    const auto& spec = spec_of<RankingSpec>(task);
     nlohmann::json list = nlohmann::json::array();
     for (const auto& id : order.is_array() ? id_list(order) : task.items)
       list.push_back(ctx.item_json(id));
     t["items"] = list;
     t["criterion"] = task.criterion;
-    t["max_per_column"] = columns_ ? task.max_per_column : 1;
-    t["ends"] = {{"first", text_in(task.end_first, lang)}, {"last", text_in(task.end_last, lang)}};
+    t["max_per_column"] = columns_ ? spec.max_per_column : 1;
+    t["ends"] = {{"first", text_in(spec.end_first, lang)}, {"last", text_in(spec.end_last, lang)}};
     nlohmann::json examples = nlohmann::json::array();
-    for (const auto& ex : task.examples) {
+    for (const auto& ex : spec.examples) {
       const nlohmann::json still = ctx.item_json(ex.item);
       nlohmann::json e = {{"image", still["files"]["image"]},
                           {"caption", text_in(ex.caption, lang)}};
@@ -130,7 +135,8 @@ class RankingKind : public TaskKind {
     const std::vector<std::string> items = id_list(shown);
     const std::set<std::string> expected(items.begin(), items.end());
     std::set<std::string> seen;
-    const std::size_t max_group = columns_ ? static_cast<std::size_t>(task.max_per_column) : 1;
+    const std::size_t max_group =
+        columns_ ? static_cast<std::size_t>(spec_of<RankingSpec>(task).max_per_column) : 1;
     nlohmann::json out = nlohmann::json::array();
     for (const auto& group : ranking) {
       if (!group.is_array()) bad("each group of 'ranking' must be an array of item ids");
@@ -171,13 +177,14 @@ class RankingKind : public TaskKind {
   // The ends in the study's first language, and a catch trial's result.
   void stored_info(const Task& task, const nlohmann::json& answer, const std::string& lang,
                    nlohmann::json& info) const override {
-    info["ends"] = {{"first", text_in(task.end_first, lang)},
-                    {"last", text_in(task.end_last, lang)}};
-    if (task.catch_trial) {
-      const int discordant = discordant_pairs(task.catch_trial->expected, answer);
-      info["catch"] = {{"passed", discordant <= task.catch_trial->tolerance},
+    const auto& spec = spec_of<RankingSpec>(task);
+    info["ends"] = {{"first", text_in(spec.end_first, lang)},
+                    {"last", text_in(spec.end_last, lang)}};
+    if (const auto& c = spec.catch_trial) {
+      const int discordant = discordant_pairs(c->expected, answer);
+      info["catch"] = {{"passed", discordant <= c->tolerance},
                        {"discordant_pairs", discordant},
-                       {"tolerance", task.catch_trial->tolerance}};
+                       {"tolerance", c->tolerance}};
     }
   }
 
