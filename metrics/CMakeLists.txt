@@ -44,6 +44,7 @@ target_link_libraries(percept_metrics
 add_library(percept_metrics_dft MODULE iqa/dft_module.cpp)
 target_link_libraries(percept_metrics_dft PRIVATE opencv_core percept_warnings)
 add_library(percept_metrics_oiio MODULE io/oiio_module.cpp)
+target_include_directories(percept_metrics_oiio PRIVATE include)  # RawImage, header only
 target_link_libraries(percept_metrics_oiio PRIVATE OpenImageIO::OpenImageIO percept_warnings)
 foreach(module percept_metrics_dft percept_metrics_oiio)
   string(REPLACE "_" "-" file ${module})

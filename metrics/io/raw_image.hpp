@@ -1,18 +1,14 @@
 #pragma once
-// One decoded image before luma (read_luma.cpp): its channels interleaved, integer formats as
-// their integer values (bits 8 or 16), float formats as their values (bits 0). Each decoder
-// keeps what OpenImageIO gave before it (docs/metrics.md, "Input images"): PNG through libpng,
-// EXR through OpenEXR, any other format through OpenImageIO in a dlopen'ed module.
+// The decoders of read_image (read_luma.cpp), each filling a RawImage (image_io.hpp) as
+// OpenImageIO gave it before them (docs/metrics.md, "Input images"): PNG through libpng, EXR
+// through OpenEXR, any other format through OpenImageIO in a dlopen'ed module.
 #include <string>
-#include <vector>
+
+#include "percept/metrics/image_io.hpp"
 
 namespace percept::metrics::io {
 
-struct RawImage {
-  int width = 0, height = 0, channels = 0;
-  int bits = 0;  // 8 or 16 for integer images, 0 for float images
-  std::vector<double> values;
-};
+using metrics::RawImage;
 
 // Each returns false with the reason (one clause, no file name) in `error`; read_exr returns
 // false with an empty error for an EXR it leaves to OpenImageIO (uint or unusual channels).

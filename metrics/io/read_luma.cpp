@@ -37,7 +37,7 @@ bool read_with_oiio(const std::string& file, io::RawImage& out, std::string& err
 
 }  // namespace
 
-LumaImage read_luma(const std::filesystem::path& file) {
+RawImage read_image(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
@@ -58,6 +58,12 @@ LumaImage read_luma(const std::filesystem::path& file) {
       break;
   }
   if (!read) throw RuntimeError("cannot read image '" + name + "': " + why);
+  return image;
+}
+
+LumaImage read_luma(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  const RawImage image = read_image(file);
   const int w = image.width, h = image.height, channels = image.channels;
   const bool colour = channels >= 3;
   std::vector<double> luma(static_cast<std::size_t>(w) * h);

@@ -41,30 +41,6 @@ void write_png(const std::filesystem::path& file, const Image& image) {
   }
 }
 
-Image read_png(const std::filesystem::path& file) {
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) throw RuntimeError("cannot read " + file.string() + ": " + OIIO::geterror());
-  const auto& spec = in->spec();
-  Image image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channels = spec.nchannels;
-  image.bits = spec.format == OIIO::TypeDesc::UINT16 ? 16 : 8;
-  const std::size_t n = static_cast<std::size_t>(spec.width) *
-                        static_cast<std::size_t>(spec.height) *
-                        static_cast<std::size_t>(spec.nchannels);
-  bool ok = false;
-  if (image.bits == 16) {
-    image.data16.resize(n);
-    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT16, image.data16.data());
-  } else {
-    image.data8.resize(n);
-    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, image.data8.data());
-  }
-  if (!ok) throw RuntimeError("cannot read " + file.string() + ": " + in->geterror());
-  return image;
-}
-
 void write_exr(const std::filesystem::path& file, int width, int height,
                const std::vector<std::string>& channels, const std::vector<float>& pixels) {
   OIIO::ImageSpec spec(width, height, static_cast<int>(channels.size()), OIIO::TypeDesc::FLOAT);

@@ -7,7 +7,7 @@
 #include "output/process.hpp"
 #include "output/video.hpp"
 #include "percept/core/errors.hpp"
-#include "percept/render/image.hpp"
+#include "percept/metrics/image_io.hpp"
 
 namespace percept::study {
 namespace fs = std::filesystem;
@@ -21,9 +21,9 @@ fs::path frame_file(const fs::path& pattern, int frame) {
 
 PngCheck check_png(const fs::path& file, int bits) {
   PngCheck check;
-  render::Image image;
+  metrics::RawImage image;
   try {
-    image = render::read_png(file);
+    image = metrics::read_image(file);
   } catch (const RuntimeError&) {
     check.error = file.string() + " is not a readable PNG";
     return check;
@@ -31,8 +31,9 @@ PngCheck check_png(const fs::path& file, int bits) {
   check.width = image.width;
   check.height = image.height;
   if (image.bits != bits) {
-    check.error = file.string() + " has " + std::to_string(image.bits) +
-                  "-bit channels, the study's frames are " + std::to_string(bits) + "-bit";
+    check.error = file.string() + " has " +
+                  (image.bits == 0 ? std::string("float") : std::to_string(image.bits) + "-bit") +
+                  " channels, the study's frames are " + std::to_string(bits) + "-bit";
     return check;
   }
   if (image.channels != 1 && image.channels != 3 && image.channels != 4) {
@@ -43,13 +44,14 @@ PngCheck check_png(const fs::path& file, int bits) {
   if (image.channels == 4) {
     const std::size_t pixels =
         static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-    const unsigned opaque = image.bits == 16 ? 65535u : 255u;
+    const double opaque = bits == 16 ? 65535 : 255;
     for (std::size_t p = 0; p < pixels; ++p) {
-      const unsigned a = image.bits == 16 ? image.data16[4 * p + 3] : image.data8[4 * p + 3];
+      const double a = image.values[4 * p + 3];
       if (a != opaque) {
-        check.error = file.string() + " has transparent pixels (alpha " + std::to_string(a) +
-                      " at pixel " + std::to_string(p % static_cast<std::size_t>(image.width)) +
-                      ", " + std::to_string(p / static_cast<std::size_t>(image.width)) +
+        check.error = file.string() + " has transparent pixels (alpha " +
+                      std::to_string(static_cast<unsigned>(a)) + " at pixel " +
+                      std::to_string(p % static_cast<std::size_t>(image.width)) + ", " +
+                      std::to_string(p / static_cast<std::size_t>(image.width)) +
                       "); frames must be opaque";
         return check;
       }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "percept/core/errors.hpp"
 #include "percept/core/log.hpp"
 #include "percept/core/sha256.hpp"
+#include "percept/metrics/image_io.hpp"
 #include "percept/render/image.hpp"
 
 namespace percept::study {
@@ -150,22 +152,23 @@ bool is_current(const std::string& hash, const fs::path& dir, const fs::path& ou
   return true;
 }
 
-// original | gap | distorted on white, RGB (gray inputs repeated).
-render::Image side_by_side(const render::Image& a, const render::Image& b) {
+// original | gap | distorted on white, RGB (gray inputs repeated); both are 8-bit (checked).
+render::Image side_by_side(const metrics::RawImage& a, const metrics::RawImage& b) {
   render::Image pair;
   pair.width = a.width + kPairGap + b.width;
   pair.height = std::max(a.height, b.height);
   pair.channels = 3;
   pair.bits = 8;
   pair.data8.assign(static_cast<std::size_t>(pair.width) * pair.height * 3, 255);
-  auto paste = [&](const render::Image& image, int x0) {
+  auto paste = [&](const metrics::RawImage& image, int x0) {
     for (int y = 0; y < image.height; ++y)
       for (int x = 0; x < image.width; ++x)
         for (int c = 0; c < 3; ++c) {
           const int source = image.channels < 3 ? 0 : c;
           pair.data8[(static_cast<std::size_t>(y) * pair.width + x0 + x) * 3 + c] =
-              image
-                  .data8[(static_cast<std::size_t>(y) * image.width + x) * image.channels + source];
+              static_cast<std::uint8_t>(
+                  image.values[(static_cast<std::size_t>(y) * image.width + x) * image.channels +
+                               source]);
         }
   };
   paste(a, 0);
@@ -240,8 +243,8 @@ ItemOutcome import_item(const StudyConfig& config, const ItemInput& in, const fs
       kind = "pair";
       fs::copy_file(item.input, dir / "original.png");
       fs::copy_file(item.distorted, dir / "distorted.png");
-      render::write_png(dir / "pair.png", side_by_side(render::read_png(item.input),
-                                                       render::read_png(item.distorted)));
+      render::write_png(dir / "pair.png", side_by_side(metrics::read_image(item.input),
+                                                       metrics::read_image(item.distorted)));
       files = {{"original", render::file_entry(out, dir / "original.png")},
                {"distorted", render::file_entry(out, dir / "distorted.png")},
                {"pair", render::file_entry(out, dir / "pair.png")}};

@@ -19,4 +19,4 @@ target_include_directories(scene_export_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/re
 percept_add_test(scene_export_cli_gl_test LABELS gl integration SOURCES scene_export_cli_gltest.cpp
   LIBS nlohmann_json::nlohmann_json)
 percept_add_test(external_methods_gl_test LABELS gl integration SOURCES external_methods_gltest.cpp
-  LIBS percept_render nlohmann_json::nlohmann_json)
+  LIBS percept_render percept_metrics nlohmann_json::nlohmann_json)

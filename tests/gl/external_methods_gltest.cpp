@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "failing_ffmpeg.hpp"
+#include "percept/metrics/image_io.hpp"
 #include "percept/render/image.hpp"
 #include "process.hpp"
 #include "study_protocol.hpp"
@@ -169,9 +170,11 @@ TEST_F(ExternalMethodsGLTest, ImportsEncodesRanksAndSkipsUnchangedInputs) {
        (dir_ / "out" / video["files"]["lossless"]["path"].get<std::string>()).string(), "-pix_fmt",
        "rgb24", "-start_number", "0", (decoded / "f_%04d.png").string()});
   ASSERT_EQ(d.exit_code, 0) << d.err;
-  const auto a = percept::render::read_png(decoded / "f_0007.png");
-  const auto b = percept::render::read_png(frame("ball", 7));
-  EXPECT_EQ(a.data8, b.data8);
+  // The luma of each RGB pixel (299 R + 587 G + 114 B) / 1000: a swapped or shifted channel
+  // changes it, since the frames' channels differ.
+  const auto a = percept::metrics::read_luma(decoded / "f_0007.png");
+  const auto b = percept::metrics::read_luma(frame("ball", 7));
+  EXPECT_EQ(a.pixels, b.pixels);
   EXPECT_TRUE(read_json(dir_ / "out/study.json")["tasks"][1]["items"].size() == 3);
 
   // Unchanged: nothing rebuilt; one frame changed: that import only.

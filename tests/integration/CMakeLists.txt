@@ -15,7 +15,7 @@ target_compile_definitions(external_method_example_test PRIVATE
 # A study of external items only (files made in the test), served to simulated observers.
 percept_add_test(external_items_study_test LABELS integration TIMEOUT 300
   SOURCES external_items_study_test.cpp
-  LIBS percept_simulation percept_render)
+  LIBS percept_simulation percept_render percept_metrics)
 # `cmake --install` and a tests-off configure, with the real CMake.
 add_test(NAME build_layout
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "failing_ffmpeg.hpp"
+#include "percept/metrics/image_io.hpp"
 #include "percept/render/image.hpp"
 #include "process.hpp"
 #include "served_study.hpp"
@@ -191,7 +192,7 @@ TEST_F(ExternalItemsStudyTest, BuildsSkipsServesAndTheAnalysisRecoversTheRanking
   // Frames and the lossless FFV1 video keep the pixels: the folder item's frame 3 as given.
   EXPECT_EQ(read_bytes(study / "items/clip_1/frames/frame_0003.png"),
             read_bytes(dir_ / "in/clip_1/frame_0003.png"));
-  const auto pair = percept::render::read_png(study / "items/pair_0/pair.png");
+  const auto pair = percept::metrics::read_luma(study / "items/pair_0/pair.png");
   EXPECT_EQ(pair.width, 2 * kW + 16);
 
   // The pairs' metrics: metrics.csv as `metric batch` writes it; PSNR falls with the noise.

@@ -13,9 +13,9 @@ struct Image {
   std::vector<std::uint16_t> data16;  // bits == 16
 };
 
-// PNG through OpenImageIO (opaque RGBA is written as RGB); throws RuntimeError on failure.
+// PNG through OpenImageIO (opaque RGBA is written as RGB); throws RuntimeError on failure. The
+// renderer reads no PNG back: the one PNG reader is the metrics' (percept/metrics/image_io.hpp).
 void write_png(const std::filesystem::path& file, const Image& image);
-Image read_png(const std::filesystem::path& file);
 
 // Float EXR with the given channel names (one per channel), and a 32-bit unsigned one (ids:
 // exact integers).
