@@ -39,4 +39,16 @@ std::string html_number(const nlohmann::json& value, int digits) {
   return value.is_number() ? html_number(value.get<double>(), digits) : "–";
 }
 
+double on_scale(double value, double extent) {
+  return std::abs(value) < 1e-9 * extent ? 0.0 : value;
+}
+
+std::string html_scale_number(double value, double extent, int digits) {
+  return html_number(on_scale(value, extent), digits);
+}
+
+std::string html_scale_number(const nlohmann::json& value, double extent, int digits) {
+  return value.is_number() ? html_scale_number(value.get<double>(), extent, digits) : "–";
+}
+
 }  // namespace percept::analysis

@@ -41,6 +41,15 @@ void clipped_line(svg::Plot& p, double a, double b, double x0, double x1, double
 // A number as the report prints it (the kinds' sections print theirs the same way).
 std::string f(double x, int digits = 4) { return html_number(x, digits); }
 
+// The largest finite |value| of a fitted scale and its intervals (html_scale_number's extent).
+double extent_of(std::initializer_list<const std::vector<double>*> values) {
+  double extent = 0;
+  for (const auto* v : values)
+    for (double x : *v)
+      if (std::isfinite(x)) extent = std::max(extent, std::abs(x));
+  return extent;
+}
+
 std::string f_p(const res::Concordance& w) {
   if (w.p == 0 && std::isfinite(w.log10_p)) return "10<sup>" + f(w.log10_p, 5) + "</sup>";
   return f(w.p);
@@ -117,13 +126,15 @@ std::string figure_scale(const res::Task& t) {
   for (std::size_t i = 0; i < z.size(); ++i)
     if (std::isfinite(z[i])) pts.emplace_back(z[i], t.labels[i]);
   std::sort(pts.begin(), pts.end());
+  const double z_extent = extent_of({&z});
   for (std::size_t k = 0; k < pts.size();) {
     std::size_t e = k + 1;
     std::string label = pts[k].second;
     while (e < pts.size() && p.X(pts[e].first) - p.X(pts[k].first) < 11)
       label += ", " + pts[e++].second;
     for (std::size_t j = k; j < e; ++j)
-      p.point(pts[j].first, 0, svg::color(0), 4.5, pts[j].second + ": z = " + f(pts[j].first));
+      p.point(pts[j].first, 0, svg::color(0), 4.5,
+              pts[j].second + ": z = " + html_scale_number(pts[j].first, z_extent));
     p.text(p.X(pts[k].first) + 2, p.Y(0) - 9, label, "start", 10.5, -50);
     k = e;
   }
@@ -436,14 +447,16 @@ std::string summary_panel(const res::Task& t) {
   p.x_axis("Case V scale (z units)", true);
   std::map<std::string, std::size_t> row;
   for (std::size_t k = 0; k < n; ++k) row[order[k]] = k;
+  const double extent = extent_of({&cv.scale_z, &cv.ci_low_z, &cv.ci_high_z});
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = index_of(t, order[k]);
     const double y = static_cast<double>(k);
     if (ci) p.line(d(cv.ci_low_z[i]), y, d(cv.ci_high_z[i]), y, "#555", 1.5);
     const std::string& label = t.labels[i];
+    const auto z = [&](double v) { return html_scale_number(v, extent); };
     p.point(d(cv.scale_z[i]), y, svg::color(3), 4.5,
-            label + ": " + f(cv.scale_z[i]) +
-                (ci ? " (" + f(cv.ci_low_z[i]) + " … " + f(cv.ci_high_z[i]) + ")" : ""));
+            label + ": " + z(cv.scale_z[i]) +
+                (ci ? " (" + z(cv.ci_low_z[i]) + " … " + z(cv.ci_high_z[i]) + ")" : ""));
     p.text(p.left() - 6, p.Y(y) + 4, label, "end", 10.5);
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -667,13 +680,17 @@ std::string render_report_html(const res::Document& r) {
       << figure_scale(t);
     h << "<table><tr><th>item</th><th>mean rank</th><th>p</th><th>z</th>"
          "<th>Case V (JOD)</th><th>95 % interval</th></tr>";
+    const double jod_extent = extent_of({&s.case_v.scale, &s.case_v.ci_low, &s.case_v.ci_high});
+    const double z_extent = extent_of({&s.thesis.z});
     for (const auto& id : s.scale_order) {
       const std::size_t i = index_of(t, id);
       const auto& cv = s.case_v;
+      const auto jod = [&](double v) { return html_scale_number(v, jod_extent); };
       h << "<tr><td>" << escape(t.labels[i]) << "</td><td>" << f(s.thesis.mean_rank[i])
-        << "</td><td>" << f(s.thesis.p[i]) << "</td><td>" << f(s.thesis.z[i]) << "</td><td>"
-        << f(cv.scale[i]) << "</td><td>"
-        << (cv.ci_low.empty() ? "–" : f(cv.ci_low[i]) + " … " + f(cv.ci_high[i])) << "</td></tr>";
+        << "</td><td>" << f(s.thesis.p[i]) << "</td><td>"
+        << html_scale_number(s.thesis.z[i], z_extent) << "</td><td>" << jod(cv.scale[i])
+        << "</td><td>" << (cv.ci_low.empty() ? "–" : jod(cv.ci_low[i]) + " … " + jod(cv.ci_high[i]))
+        << "</td></tr>";
     }
     h << "</table>" << figure_case_v(t);
     h << power_html(t);

@@ -55,19 +55,27 @@ std::vector<double> ticks(double lo, double hi, int target) {
 Plot::Plot(double width, double height, double left, double right, double top, double bottom)
     : width_(width), height_(height), left_(left), right_(right), top_(top), bottom_(bottom) {}
 
-void Plot::x_range(double lo, double hi) {
+// An empty or reversed range grows by 0.5 on each side. One narrower than a millionth of its
+// values (equal values padded by 1e-9) would give ticks that all print as the same number: it
+// becomes one unit wide around its middle.
+static void widen_if_degenerate(double& lo, double& hi) {
   if (!(hi > lo)) {
     lo -= 0.5;
     hi += 0.5;
+  } else if (hi - lo <= 1e-6 * std::max(std::abs(lo), std::abs(hi))) {
+    const double middle = lo + (hi - lo) / 2;
+    lo = middle - 0.5;
+    hi = middle + 0.5;
   }
+}
+
+void Plot::x_range(double lo, double hi) {
+  widen_if_degenerate(lo, hi);
   x0_ = lo;
   x1_ = hi;
 }
 void Plot::y_range(double lo, double hi) {
-  if (!(hi > lo)) {
-    lo -= 0.5;
-    hi += 0.5;
-  }
+  widen_if_degenerate(lo, hi);
   y0_ = lo;
   y1_ = hi;
 }

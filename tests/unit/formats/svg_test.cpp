@@ -44,5 +44,23 @@ TEST(Svg, AFigureIsPinnedMarkup) {
       R"(<circle cx="110.00" cy="50.00" r="2.00" fill="#0072B2"><title>tip</title></circle></svg>)");
 }
 
+// Equal values padded by 1e-9 (the Q-Q plot of a task whose proportions are all 0.5) gave an
+// axis of five ticks that all read "0.5": such a range is one unit wide around its middle.
+TEST(Svg, ARangeAsNarrowAsRoundingNoiseIsWidened) {
+  Plot p(200, 100, 30, 10, 20, 20);
+  p.x_range(0, 1);
+  p.y_range(0.5 - 5e-11, 0.5 + 5e-11);
+  p.y_axis("y");
+  const std::string svg = p.str();
+  for (const char* tick : {">0<", ">0.2<", ">0.8<", ">1<"})  // 0 to 1 in steps of 0.2
+    EXPECT_NE(svg.find(tick), std::string::npos) << tick << " in " << svg;
+  // A narrow range of small values is a real range: it keeps its ticks.
+  Plot q(200, 100, 30, 10, 20, 20);
+  q.x_range(0, 1);
+  q.y_range(1e-12, 3e-12);
+  q.y_axis("y");
+  EXPECT_NE(q.str().find(">2e-12<"), std::string::npos) << q.str();
+}
+
 }  // namespace
 }  // namespace percept::formats::svg

@@ -33,8 +33,7 @@ struct KindAnalysis {
   std::function<nlohmann::json(const KindAnalysisInput& input)> summarise;
   // The kind's section of report.html (starting at an <h2>) from its block; `results` is the
   // whole document (options: alpha, ...). Absent: the report shows nothing of the kind.
-  std::function<std::string(const nlohmann::json& block,
-                            const formats::results::Document& results)>
+  std::function<std::string(const nlohmann::json& block, const formats::results::Document& results)>
       report_section;
 };
 
@@ -48,5 +47,10 @@ const std::vector<KindAnalysis>& kind_analyses();
 std::string html_escape(const std::string& text);
 std::string html_number(double value, int digits = 4);
 std::string html_number(const nlohmann::json& value, int digits = 4);
+// A value of a fitted scale whose largest |value| is `extent`: a fit constrained to mean 0
+// leaves rounding noise (1e-17) on a middle item, which reads as 0 below 1e-9 of the extent.
+double on_scale(double value, double extent);
+std::string html_scale_number(double value, double extent, int digits = 4);
+std::string html_scale_number(const nlohmann::json& value, double extent, int digits = 4);
 
 }  // namespace percept::analysis

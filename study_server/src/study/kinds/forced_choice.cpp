@@ -184,6 +184,8 @@ std::string p_cell(const nlohmann::json& p, double alpha) {
 std::string report_section(const nlohmann::json& block, const formats::results::Document& results) {
   using analysis::html_escape;
   using analysis::html_number;
+  using analysis::html_scale_number;
+  using analysis::on_scale;
   const double alpha = results.options.alpha;
   std::ostringstream h;
   for (const auto& t : block["tasks"]) {
@@ -232,21 +234,16 @@ std::string report_section(const nlohmann::json& block, const formats::results::
       if (cv["scale_z"][i].is_number())
         z_extent = std::max(z_extent, std::abs(cv["scale_z"][i].get<double>()));
     }
-    // The mean-0 constraint leaves rounding noise on a middle item (2e-17): it reads as 0.
-    const auto scale_number = [](const nlohmann::json& v, double largest) {
-      if (v.is_number() && std::abs(v.get<double>()) < 1e-9 * largest) return std::string("0");
-      return html_number(v);
-    };
     h << "<h3>Thurstone Case V scale from the pair counts</h3><table><tr><th>item</th>"
          "<th>JOD</th><th>z</th><th style=\"text-align:center\">scale (0 in the middle)</th>"
          "</tr>";
     for (const auto i : rows) {
-      const double shown = std::abs(jod(i)) < 1e-9 * extent ? 0.0 : jod(i);
+      const double shown = on_scale(jod(i), extent);
       const double width = 120 * std::abs(shown) / extent;  // px of one half of the bar
       const double from = shown >= 0 ? 120 : 120 - width;
       h << "<tr><td>" << html_escape(label_in(t, cv["items"][i])) << "</td><td>"
-        << scale_number(cv["scale_jod"][i], extent) << "</td><td>"
-        << scale_number(cv["scale_z"][i], z_extent)
+        << html_scale_number(cv["scale_jod"][i], extent) << "</td><td>"
+        << html_scale_number(cv["scale_z"][i], z_extent)
         << "</td><td><div style=\"position:relative;width:240px;height:12px;"
            "background:linear-gradient(#999,#999) 120px 0/1px 100% no-repeat\">"
            "<div style=\"position:absolute;top:1px;height:10px;left:"
