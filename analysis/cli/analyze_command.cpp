@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "format.hpp"
+#include "percept/analysis/kind_analysis.hpp"
 #include "percept/analysis/study.hpp"
 #include "percept/core/cli.hpp"
 #include "percept/core/errors.hpp"
@@ -91,6 +92,10 @@ void register_analyze_command(CLI::App& app) {
       text << "task " << t.task << ": " << t.judges << " judges, " << t.items.size()
            << " items, W = " << (w.error ? "undefined" : cli_util::fmt(w.W)) << "\n";
     }
+    for (const auto& hook : kind_analyses())
+      if (const auto block = results.kind_blocks.find(hook.kind);
+          hook.text_summary && block != results.kind_blocks.end())
+        text << hook.text_summary(block->second);
     cli::print_result(summary, text.str());
   });
 }

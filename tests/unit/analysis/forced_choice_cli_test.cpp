@@ -28,6 +28,11 @@ TEST(ForcedChoiceCli, AnalysesAStudyOfChoicesOnly) {
   const auto r = percept::test::run_percept(
       {"analyze", (dir / "responses.jsonl").string(), "--out", (dir / "out").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The text summary names the kind's task (it listed only the ranking tasks before).
+  EXPECT_NE(r.out.find("task pairs (forced choice): 3 judges, 2 pairs, 6 choices, 3 of them the "
+                       "left item"),
+            std::string::npos)
+      << r.out;
   std::ifstream results_file(dir / "out" / "results.json");
   const auto results = nlohmann::json::parse(results_file);
   EXPECT_TRUE(results["tasks"].empty());

@@ -183,6 +183,17 @@ TEST(ForcedChoiceAnalysis, AStudyOfChoicesOnlyIsAnalysedAndReported) {
     EXPECT_EQ(html.find(ranking), std::string::npos) << "a ranking section: " << ranking;
 }
 
+// What `percept analyze` prints for the kind: a line per task after the ranking tasks' lines.
+TEST(ForcedChoiceAnalysis, TheTextSummaryHasALinePerTask) {
+  const KindAnalysis& hook = forced_choice_hook();
+  ASSERT_TRUE(hook.text_summary);
+  const auto results = analyze_study(choices_only(), {}, {}, {});
+  EXPECT_EQ(hook.text_summary(results.kind_blocks.at("forced_choice")),
+            "task pairs (forced choice): 12 judges, 3 pairs, 36 choices, 9 of them the left item "
+            "(side bias p = " +
+                html_number(binomial_two_sided_p(9, 36)) + ")\n");
+}
+
 // x beats y, y beats z and x beats z, each 8-4: by symmetry y sits at 0 on the scale, which
 // the fit gives as rounding noise (about 1e-17); the report shows 0, not "2.016e-17".
 TEST(ForcedChoiceAnalysis, TheMiddleOfASymmetricScaleReadsAsZero) {

@@ -35,6 +35,9 @@ struct KindAnalysis {
   // whole document (options: alpha, ...). Absent: the report shows nothing of the kind.
   std::function<std::string(const nlohmann::json& block, const formats::results::Document& results)>
       report_section;
+  // The lines `percept analyze` prints for the block (each ending in a newline), after the
+  // ranking tasks' lines. Absent: it prints none.
+  std::function<std::string(const nlohmann::json& block)> text_summary;
 };
 
 // Adds a hook; one of the same kind is replaced (registering twice is harmless).

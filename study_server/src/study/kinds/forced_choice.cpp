@@ -258,6 +258,18 @@ std::string report_section(const nlohmann::json& block, const formats::results::
   return h.str();
 }
 
+// One line per task for `percept analyze`: judges, pairs, choices and the side bias.
+std::string text_summary(const nlohmann::json& block) {
+  std::ostringstream out;
+  for (const auto& t : block["tasks"])
+    out << "task " << t["task"].get<std::string>() << " (forced choice): " << t["judges"]
+        << " judges, " << t["pairs"].size() << " pairs, " << t["left"]["n"] << " choices, "
+        << t["left"]["chosen"]
+        << " of them the left item (side bias p = " << analysis::html_number(t["left"]["p"])
+        << ")\n";
+  return out.str();
+}
+
 class ForcedChoiceKind : public TaskKind {
  public:
   std::string_view name() const override { return "forced_choice"; }
@@ -393,7 +405,8 @@ class ForcedChoiceKind : public TaskKind {
   }
 
   const analysis::KindAnalysis* analysis() const override {
-    static const analysis::KindAnalysis hook{"forced_choice", summarise, report_section};
+    static const analysis::KindAnalysis hook{"forced_choice", summarise, report_section,
+                                             text_summary};
     return &hook;
   }
 };
