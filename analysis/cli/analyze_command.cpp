@@ -89,8 +89,9 @@ void register_analyze_command(CLI::App& app) {
                                   {"items", t.items.size()},
                                   {"W", w.error ? nlohmann::json() : nlohmann::json(w.W)},
                                   {"p", w.error ? nlohmann::json() : nlohmann::json(w.p)}});
-      text << "task " << t.task << ": " << t.judges << " judges, " << t.items.size()
-           << " items, W = " << (w.error ? "undefined" : cli_util::fmt(w.W)) << "\n";
+      text << "task " << t.task << ": " << t.judges << (t.judges == 1 ? " judge, " : " judges, ")
+           << t.items.size() << (t.items.size() == 1 ? " item" : " items")
+           << ", W = " << (w.error ? "undefined" : cli_util::fmt(w.W)) << "\n";
     }
     for (const auto& hook : kind_analyses())
       if (const auto block = results.kind_blocks.find(hook.kind);

@@ -260,11 +260,14 @@ std::string report_section(const nlohmann::json& block, const formats::results::
 
 // One line per task for `percept analyze`: judges, pairs, choices and the side bias.
 std::string text_summary(const nlohmann::json& block) {
+  const auto count = [](const nlohmann::json& n, const char* word) {
+    return n.dump() + " " + word + (n == 1 ? ", " : "s, ");
+  };
   std::ostringstream out;
   for (const auto& t : block["tasks"])
-    out << "task " << t["task"].get<std::string>() << " (forced choice): " << t["judges"]
-        << " judges, " << t["pairs"].size() << " pairs, " << t["left"]["n"] << " choices, "
-        << t["left"]["chosen"]
+    out << "task " << t["task"].get<std::string>()
+        << " (forced choice): " << count(t["judges"], "judge") << count(t["pairs"].size(), "pair")
+        << count(t["left"]["n"], "choice") << t["left"]["chosen"]
         << " of them the left item (side bias p = " << analysis::html_number(t["left"]["p"])
         << ")\n";
   return out.str();
