@@ -11,8 +11,15 @@ class SyncedLoops {
     this.frame = 1 / (fps || 25);
     this.seekGapMs = 2000;
     this.bigDrift = 0.15;  // s: above this, seek instead of bending the rate
-    this.stats = { clips: videos.length, samples: 0, spreads: [], seeks: 0, stalls: 0, presented: new Map() };
+    this.stats = { clips: 0, samples: 0, spreads: [], seeks: 0, stalls: 0, presented: new Map(), dropped: 0, total: 0 };
     this.lastSeek = new Map();
+    this.onVisible = () => { if (!document.hidden) this.tick(); };
+    this.adopt(videos);
+  }
+
+  adopt(videos) {
+    this.videos = videos;
+    this.stats.clips += videos.length;
     for (const v of videos) {
       v.addEventListener("waiting", () => {
         // A loop point makes the element wait for a moment: not a stall of the network or decoder.
@@ -21,9 +28,20 @@ class SyncedLoops {
       });
       this.countFrames(v);
     }
-    this.onVisible = () => { if (!document.hidden) this.tick(); };
-    document.addEventListener("visibilitychange", this.onVisible);
   }
+
+  // From now on the clock drives other videos (the next pair of a forced choice; call start()
+  // after), and its report covers every clip it has driven in the trial.
+  follow(videos) {
+    this.stop();
+    for (const v of this.videos) {
+      this.stats.dropped += this.quality(v).droppedVideoFrames || 0;
+      this.stats.total += this.quality(v).totalVideoFrames || 0;
+    }
+    this.adopt(videos);
+  }
+
+  quality(v) { return (v.getVideoPlaybackQuality && v.getVideoPlaybackQuality()) || {}; }
 
   countFrames(v) {
     if (!v.requestVideoFrameCallback) return;
@@ -38,6 +56,7 @@ class SyncedLoops {
     this.t0 = performance.now();
     for (const v of this.videos) { v.currentTime = 0; v.play().catch(() => {}); }
     this.timer = setInterval(() => this.tick(), 100);
+    document.addEventListener("visibilitychange", this.onVisible);  // once: the same function
   }
 
   stop() {
@@ -88,10 +107,10 @@ class SyncedLoops {
   report() {
     const s = [...this.stats.spreads].sort((a, b) => a - b);
     const half = 500 * this.frame;
-    const dropped = this.videos.reduce((n, v) => n + ((v.getVideoPlaybackQuality && v.getVideoPlaybackQuality().droppedVideoFrames) || 0), 0);
+    const dropped = this.videos.reduce((n, v) => n + (this.quality(v).droppedVideoFrames || 0), this.stats.dropped);
     const presented = this.stats.presented.size
       ? [...this.stats.presented.values()].reduce((a, b) => a + b, 0)
-      : this.videos.reduce((n, v) => n + ((v.getVideoPlaybackQuality && v.getVideoPlaybackQuality().totalVideoFrames) || 0), 0);
+      : this.videos.reduce((n, v) => n + (this.quality(v).totalVideoFrames || 0), this.stats.total);
     return {
       clips: this.stats.clips, samples: this.stats.samples,
       spread_max_ms: s.length ? s[s.length - 1] : 0,

@@ -11,7 +11,8 @@ import { makeStudy, startServer, launch, cleanup, axe, throttle, waitTask, shot,
 
 const dir = makeStudy("choices");
 // 64×48 stimuli at 8 device pixels per pixel: side by side on a computer, stacked on the phone.
-editStudy(dir, (s) => { s.display.scale = 8; });
+// With the per-move event log on, as a study may ask: each pick is logged (type "choose").
+editStudy(dir, (s) => { s.display.scale = 8; s.log_events = true; });
 const study = JSON.parse(readFileSync(join(dir, "study", "study.json"), "utf8"));
 const blind = unblinding(dir);
 const server = await startServer(dir);
@@ -98,6 +99,14 @@ try {
   for (const [k, p] of exported.entries()) {
     assert.equal(p.status, "completed");
     assert.deepEqual(p.trials.map((t) => t.choices.map((c) => [c.left, c.right, c.chosen])), expected[k], `participant ${k + 1}: the choices as made`);
+    for (const [i, t] of p.trials.entries()) {
+      const picks = (t.events || []).filter((e) => e.type === "choose");
+      assert.ok(picks.length >= t.choices.length, `participant ${k + 1} task ${i + 1}: a "choose" event per pick (${JSON.stringify(t.events)})`);
+      assert.ok(picks.every((e) => manifest.items.some((it) => it.id === e.item)), `participant ${k + 1} task ${i + 1}: events name real ids`);
+      // The playback record covers every pair of a task of videos, not only the last one.
+      const videos = study.tasks[i].items ? 2 * t.choices.length : 0;
+      if (videos) assert.equal(t.playback.clips, videos, `participant ${k + 1} task ${i + 1}: clips of every pair (${JSON.stringify(t.playback)})`);
+    }
   }
   const csv = exportResponses(server.db, "csv").trim().split("\n");
   assert.equal(csv.filter((l) => /,choice,/.test(l)).length, 3 * 5, "one CSV row per pair");

@@ -2,7 +2,8 @@
 // (A on the left, B on the right; stacked A above B when the window is too narrow), videos
 // looping on one shared clock. The participant picks one (a click or tap on it, or the keys
 // A/B or the arrow keys), then Continue; after the last pair the answer is the id chosen of
-// each pair, in the order shown. Registered in TASK_KINDS (tasks.js) by loading this file.
+// each pair, in the order shown, with one playback record over all its pairs. Registered in
+// TASK_KINDS (tasks.js) by loading this file.
 "use strict";
 
 Object.assign(UI.en, {
@@ -102,7 +103,9 @@ async function renderForcedChoice(root, task, ctx) {
     layout();
     root.classList.remove("preparing");
     if (videos.length) {
-      ctx.clock = new SyncedLoops(videos, media[0].item.fps);
+      // One clock for the whole task, so that its playback record covers every pair.
+      if (ctx.clock) ctx.clock.follow(videos);
+      else ctx.clock = new SyncedLoops(videos, media[0].item.fps);
       ctx.clock.start();
     }
   }

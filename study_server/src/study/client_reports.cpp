@@ -133,8 +133,8 @@ nlohmann::json checked_events(const nlohmann::json& value) {
     if (!e.contains("type")) bad(path + ".type", "is missing");
     const auto& type = e["type"];
     if (!type.is_string() || (type != "move" && type != "select" && type != "closeup" &&
-                              type != "scroll" && type != "fullscreen"))
-      bad(path + ".type", "must be one of move, select, closeup, scroll, fullscreen");
+                              type != "scroll" && type != "fullscreen" && type != "choose"))
+      bad(path + ".type", "must be one of move, select, closeup, scroll, fullscreen, choose");
     if (e.contains("item")) short_string(e["item"], path + ".item", 64);
     if (e.contains("to")) short_string(e["to"], path + ".to", 64);
   }

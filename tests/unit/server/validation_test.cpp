@@ -204,6 +204,11 @@ TEST(Validation, ClientReports) {
   EXPECT_EQ(status_of_answer({{"display", {{"viewport", {1366, -1}}}}}), 400);
   EXPECT_EQ(status_of_answer({{"playback", {{"stalls", -1}}}}), 400);
   EXPECT_EQ(status_of_answer({{"playback", {{"fps", 25}}}}), 400);
+  // A forced choice logs its picks as "choose" (they were refused: every logged answer a 400).
+  EXPECT_EQ(status_of_answer(
+                {{"events", {{{"t", 5}, {"type", "choose"}, {"item", "i00"}, {"to", "A"}}}}}),
+            200);
+  EXPECT_EQ(status_of_answer({{"events", {{{"t", 5}, {"type", "pick"}}}}}), 400);
   EXPECT_EQ(status_of_answer({{"events", {{{"t", -1}, {"type", "move"}}}}}), 400);
   EXPECT_EQ(status_of_answer({{"events", {{{"t", 1}, {"type", "move"}, {"to", 3}}}}}), 400);
   EXPECT_EQ(status_of_answer({{"first_move_ms", "soon"}}), 400);
