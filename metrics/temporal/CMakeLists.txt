@@ -9,7 +9,7 @@ add_library(percept_metrics_temporal
   measure.cpp
   residual_variants.cpp
   output.cpp
-  report_svg.cpp
+  report_html.cpp
   temporal_command.cpp
   temporal_register.cpp)
 target_include_directories(percept_metrics_temporal PUBLIC include)

@@ -7,7 +7,7 @@
 #include "percept/formats/csv.hpp"
 #include "percept/metrics/batch.hpp"
 #include "percept/metrics/temporal.hpp"
-#include "report_svg.hpp"
+#include "report_html.hpp"
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "report_svg.hpp"
+#include "report_html.hpp"
 
 namespace percept::metrics::temporal {
 namespace {

@@ -1,6 +1,6 @@
 // The HTML report of `percept metric temporal`: a table of the per-stimulus measures and one
 // line plot over time per measure, drawn with the reports' one SVG kit (formats/svg.hpp).
-#include "report_svg.hpp"
+#include "report_html.hpp"
 
 #include <algorithm>
 #include <cmath>
