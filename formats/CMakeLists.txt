@@ -9,8 +9,7 @@ add_library(percept_formats
   src/results.cpp
   src/results_read.cpp
   src/responses.cpp
-  src/svg.cpp
-  src/version.cpp)
+  src/svg.cpp)
 target_include_directories(percept_formats PUBLIC include)
 target_link_libraries(percept_formats
   PUBLIC percept_core nlohmann_json::nlohmann_json

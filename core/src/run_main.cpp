@@ -35,8 +35,7 @@ int run_main(int argc, char** argv, RegisterVerbs register_verbs) {
       "Percept: perceptual evaluation of temporally coherent stylization of 3D "
       "animations.",
       "percept"};
-  app.set_version_flag("--version",
-                       std::string("percept ") + version() + " (git " + git_hash() + ")");
+  app.set_version_flag("--version", "percept " + version_stamp());
   auto& the_globals = mutable_globals();
   app.add_flag("--json", the_globals.json, "Print exactly one JSON object on stdout");
   app.add_flag("-q,--quiet", the_globals.quiet, "No progress output, errors only");
