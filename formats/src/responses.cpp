@@ -22,7 +22,8 @@ const char* const trial_keys[] = {"task",
                                   "display",
                                   "playback",
                                   "events",
-                                  "first_move_ms"};
+                                  "first_move_ms",
+                                  "report_errors"};
 
 template <typename T>
 json or_null(const std::optional<T>& v) {
@@ -123,6 +124,7 @@ Trial read_trial(const At& at) {
     if (!v->json_value().is_number()) v->expected("a number");
     t.first_move_ms = v->json_value();
   }
+  if (auto v = at.optional("report_errors")) t.report_errors = v->list().json_value();
   t.fields = at.json_value();
   for (const char* key : trial_keys) t.fields.erase(key);
   return t;
@@ -152,6 +154,7 @@ json to_json(const Trial& t) {
   if (t.playback) j["playback"] = *t.playback;
   if (t.events) j["events"] = *t.events;
   if (t.first_move_ms) j["first_move_ms"] = *t.first_move_ms;
+  if (t.report_errors) j["report_errors"] = *t.report_errors;
   return j;
 }
 

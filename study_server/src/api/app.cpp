@@ -383,11 +383,16 @@ void App::post_answer(const std::shared_ptr<const http::Request>& request,
                                     });
   trial.client_duration_ms = answer.client_duration_ms;
   trial.client = answer.client;
-  if (trial.client.contains("events"))
-    for (std::size_t i = 0; i < trial.client["events"].size(); ++i) {
-      auto& e = trial.client["events"][i];
-      if (e.contains("item"))
-        e["item"] = real_id(e["item"].get<std::string>(), "events[" + std::to_string(i) + "].item");
+  if (trial.client.contains("events")) try {
+      for (std::size_t i = 0; i < trial.client["events"].size(); ++i) {
+        auto& e = trial.client["events"][i];
+        if (e.contains("item"))
+          e["item"] =
+              real_id(e["item"].get<std::string>(), "events[" + std::to_string(i) + "].item");
+      }
+    } catch (const RequestError& e) {  // a report, like those parse_answer_request leaves out
+      trial.client.erase("events");
+      trial.client["report_errors"].push_back(e.what());
     }
   trial.task_info = task_info(task, trial.answer);
   const bool last = answer.position == static_cast<int>(order.size());

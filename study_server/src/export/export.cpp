@@ -56,6 +56,7 @@ formats::responses::Participant participant_record(const Participant& p,
     if (t.client.contains("playback")) common.playback = t.client["playback"];
     if (t.client.contains("events")) common.events = t.client["events"];
     if (t.client.contains("first_move_ms")) common.first_move_ms = t.client["first_move_ms"];
+    if (t.client.contains("report_errors")) common.report_errors = t.client["report_errors"];
     kind_of(t).export_json(t, std::move(common), out);
   }
   out.study_id = p.study_id;
@@ -150,7 +151,7 @@ const char* const appended_header =
     ",row_type,trial_id,field,value,language,started_at,finished_at,last_seen_at,exclude,"
     "recruitment_id,recruitment,environment,task_order,item_order,position_last,"
     "catch_discordant_pairs,catch_tolerance,screen_w,screen_h,playback_clips,playback_samples,"
-    "playback_in_sync_share,presented_frames,events";
+    "playback_in_sync_share,presented_frames,events,report_errors";
 
 // The appended columns, in three parts computed once each: what the row says (row_type, trial_id,
 // field, value), what the participant says, what the trial says.
@@ -175,17 +176,19 @@ std::string trial_cells(const Participant& p, const StoredTrial& t) {
   const auto& ends = member(info, "ends");
   const auto& catch_result = member(info, "catch");
   const auto& orders = member(p.assignment, "item_orders");
-  const std::string cells[] = {orders.contains(t.task) ? json_cell(orders[t.task]) : "",
-                               report_cell(ends, "last"),
-                               report_cell(catch_result, "discordant_pairs"),
-                               report_cell(catch_result, "tolerance"),
-                               pair_cell(display, "screen", 0),
-                               pair_cell(display, "screen", 1),
-                               report_cell(playback, "clips"),
-                               report_cell(playback, "samples"),
-                               report_cell(playback, "in_sync_share"),
-                               report_cell(playback, "presented_frames"),
-                               t.client.contains("events") ? json_cell(t.client["events"]) : ""};
+  const std::string cells[] = {
+      orders.contains(t.task) ? json_cell(orders[t.task]) : "",
+      report_cell(ends, "last"),
+      report_cell(catch_result, "discordant_pairs"),
+      report_cell(catch_result, "tolerance"),
+      pair_cell(display, "screen", 0),
+      pair_cell(display, "screen", 1),
+      report_cell(playback, "clips"),
+      report_cell(playback, "samples"),
+      report_cell(playback, "in_sync_share"),
+      report_cell(playback, "presented_frames"),
+      t.client.contains("events") ? json_cell(t.client["events"]) : "",
+      t.client.contains("report_errors") ? json_cell(t.client["report_errors"]) : ""};
   return comma_cells(cells);
 }
 

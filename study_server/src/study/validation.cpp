@@ -59,20 +59,30 @@ AnswerRequest parse_answer_request(std::string_view body) {
       keys.append(keys.empty() ? "" : ", ").append("'").append(key).append("'");
   }
   if (r.payload.size() != 1) bad("an answer holds exactly one of " + keys);
-  if (j.contains("display")) r.client["display"] = checked_answer_display(j.at("display"));
-  if (j.contains("playback")) r.client["playback"] = checked_playback(j.at("playback"));
-  if (j.contains("events")) r.client["events"] = checked_events(j.at("events"));
-  if (j.contains("first_move_ms")) {
-    const auto& v = j.at("first_move_ms");
+  // The page's reports: one that fails its check is left out and its refusal kept in
+  // "report_errors", so that a bug of the page costs its diagnostics, never the answer.
+  const auto report = [&](const char* key, const auto& check) {
+    if (!j.contains(key)) return;
+    try {
+      r.client[key] = check(j.at(key));
+    } catch (const RequestError& e) {
+      r.client["report_errors"].push_back(e.what());
+    }
+  };
+  report("display", checked_answer_display);
+  report("playback", checked_playback);
+  report("events", checked_events);
+  report("first_move_ms", [](const nlohmann::json& v) {
     if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0 ||
         v.get<double>() > 1e10)
       bad("'first_move_ms' must be a non-negative number");
-    r.client["first_move_ms"] = v;
-  }
+    return v;
+  });
   for (auto it = j.begin(); it != j.end(); ++it) {
     const auto& k = it.key();
     if (k != "trial_id" && k != "position" && k != "task" && k != "client_duration_ms" &&
-        !r.payload.contains(k) && !r.client.contains(k))
+        !r.payload.contains(k) && k != "display" && k != "playback" && k != "events" &&
+        k != "first_move_ms")
       bad(cat({"unknown key '", k.substr(0, 64), "'"}));
   }
   return r;

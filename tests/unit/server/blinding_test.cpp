@@ -126,11 +126,6 @@ TEST_F(BlindingTest, NothingRevealsTheConditionAndExportKeepsRealIds) {
   bad = valid_answer(flatness, "trial-blind-bad3");
   bad["ranking"].erase(5);
   expect_blind(request(port, "POST", "/api/answer", bad.dump(), s.auth()), "a missing id");
-  bad = valid_answer(flatness, "trial-blind-bad4");
-  bad["events"] = {{{"t", 5}, {"type", "move"}, {"item", "i1111111111111111"}}};
-  const Reply bad_event = request(port, "POST", "/api/answer", bad.dump(), s.auth());
-  EXPECT_EQ(bad_event.status, 422) << bad_event.body;
-  expect_blind(bad_event, "an unknown event item");
   expect_blind(request(port, "GET", "/stimuli/0123"), "a 404");
 
   // The real answer: the page's order, and one event naming an item.
@@ -140,6 +135,13 @@ TEST_F(BlindingTest, NothingRevealsTheConditionAndExportKeepsRealIds) {
   const Reply ok = request(port, "POST", "/api/answer", answer.dump(), s.auth());
   ASSERT_EQ(ok.status, 200) << ok.body;
   expect_blind(ok, "an answer's reply");
+  // An event naming an unknown item: the answer is stored, the events left out and the refusal
+  // kept (docs/formats.md), naming the id as sent.
+  auto odd_event = valid_answer(s.state["tasks"][1], "trial-blind-event");
+  odd_event["events"] = {{{"t", 5}, {"type", "move"}, {"item", "i1111111111111111"}}};
+  const Reply bad_event = request(port, "POST", "/api/answer", odd_event.dump(), s.auth());
+  EXPECT_EQ(bad_event.status, 200) << bad_event.body;
+  expect_blind(bad_event, "an unknown event item");
 
   // Restart on the same database: the same ids and URLs.
   server.stop(SIGTERM);

@@ -100,6 +100,8 @@ FixedStore fixed_store() {
   at.back().server_duration_ms.reset();  // never recorded serving it
   at.push_back(trial(4, "pairs", "forced_choice", "flatness",
                      json::parse(R"([{"left":"a1","right":"a2","chosen":"a2"}])")));
+  // A report the page sent malformed: left out, its refusal kept (docs/formats.md).
+  at.back().client = {{"report_errors", {"'playback.seeks' must be a whole number, 0 or more"}}};
   at.push_back(trial(5, "criteria-S2", "criteria_form", "",
                      json::parse(R"({"b1":{"contrast":true,"scale":false,"text":"dense"},)"
                                  R"("b2":{"contrast":false,"scale":true,"text":""}})")));

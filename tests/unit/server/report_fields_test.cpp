@@ -1,9 +1,13 @@
 // The fields of issue #15 end to end over HTTP: the study's display and event-log settings, the
 // session's environment, each answer's display, playback, events and first move, practice and
-// catch trials, and how the JSON and CSV exports report them. Bad reports are refused with 400.
+// catch trials, and how the JSON and CSV exports report them. A bad session report is refused
+// with 400; a bad report of an answer is left out and named, and the answer stored.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <sstream>
+#include <tuple>
 
 #include "process.hpp"
 #include "study_client.hpp"
@@ -93,7 +97,7 @@ TEST_F(ReportFieldsTest, StudyAndStateCarryTheNewFields) {
   }
 }
 
-TEST_F(ReportFieldsTest, BadReportsAre400) {
+TEST_F(ReportFieldsTest, BadSessionsAre400AndBadAnswerReportsAreLeftOut) {
   const auto post = [](const nlohmann::json& body) {
     return request(port(), "POST", "/api/session", body.dump());
   };
@@ -107,30 +111,59 @@ TEST_F(ReportFieldsTest, BadReportsAre400) {
   expect_400(post({{"language", 3}}), "'language'");
   expect_400(post({{"recruitment", {{"PROLIFIC_PID", 7}}}}), "recruitment.PROLIFIC_PID");
 
-  const Session s = start_session(port());
-  const auto base = valid_answer(s.state["tasks"][0], "trial-bad-report");
-  const auto send = [&](const char* key, const nlohmann::json& value) {
-    auto a = base;
-    a[key] = value;
-    return request(port(), "POST", "/api/answer", a.dump(), s.auth());
-  };
-  expect_400(send("display", {{"zoom", 1}}), "unknown key 'zoom' in 'display'");
-  expect_400(send("display", {{"scale", -1}}), "display.scale");
-  expect_400(send("display", {{"layout", std::string(33, 'x')}}), "display.layout");
-  expect_400(send("playback", {{"in_sync_share", 1.5}}), "playback.in_sync_share");
-  expect_400(send("playback", {{"seeks", 2.5}}), "playback.seeks");
-  expect_400(send("events", {{{"t", 1}, {"type", "jump"}}}), "events[0].type");
-  expect_400(send("events", {{{"type", "move"}}}), "events[0].t");
-  expect_400(send("events", {{{"t", 1}, {"type", "move"}, {"x", 1}}}), "unknown key 'x'");
-  expect_400(send("events", nlohmann::json::array({nlohmann::json::object()})), "events[0].t");
-  expect_400(send("events", "moves"), "'events' must be an array");
+  // A malformed report of an answer is left out and named in the trial's report_errors; the
+  // answer itself is stored (a bug of the page costs its diagnostics, never an answer). Each
+  // from a participant of its own, all exported at the end.
+  const std::vector<std::tuple<const char*, nlohmann::json, std::string>> bad_reports = {
+      {"display", {{"zoom", 1}}, "unknown key 'zoom' in 'display'"},
+      {"display", {{"scale", -1}}, "display.scale"},
+      {"display", {{"layout", std::string(33, 'x')}}, "display.layout"},
+      {"playback", {{"in_sync_share", 1.5}}, "playback.in_sync_share"},
+      {"playback", {{"seeks", 2.5}}, "playback.seeks"},
+      {"events", {{{"t", 1}, {"type", "jump"}}}, "events[0].type"},
+      {"events", {{{"type", "move"}}}, "events[0].t"},
+      {"events", {{{"t", 1}, {"type", "move"}, {"x", 1}}}, "unknown key 'x'"},
+      {"events", "moves", "'events' must be an array"},
+      {"events", {{{"t", 1}, {"type", "select"}, {"item", "not-an-item"}}}, "events[0].item"},
+      {"first_move_ms", -1, "first_move_ms"}};
+  std::map<std::string, std::string> expected;  // participant → what its report_errors names
+  for (const auto& [key, value, says] : bad_reports) {
+    const Session s = start_session(port());
+    auto answer =
+        valid_answer(s.state["tasks"][0], "trial-bad-report-" + std::to_string(expected.size()));
+    answer[key] = value;
+    answer["first_move_ms"] = key == std::string("first_move_ms") ? value : nlohmann::json(5);
+    const auto r = request(port(), "POST", "/api/answer", answer.dump(), s.auth());
+    EXPECT_EQ(r.status, 200) << key << ": " << r.body;
+    expected[s.state["participant"]] = says;
+  }
   nlohmann::json many = nlohmann::json::array();
   for (int i = 0; i < 5001; ++i) many.push_back({{"t", i}, {"type", "scroll"}});
-  expect_400(send("events", many), "more than 5000");
-  expect_400(send("first_move_ms", -1), "first_move_ms");
-  EXPECT_EQ(
-      nlohmann::json::parse(request(port(), "GET", "/api/state", "", s.auth()).body)["answered"], 0)
-      << "nothing refused was stored";
+  const Session s = start_session(port());
+  auto answer = valid_answer(s.state["tasks"][0], "trial-many-events");
+  answer["events"] = many;
+  answer["first_move_ms"] = 5;
+  ASSERT_EQ(request(port(), "POST", "/api/answer", answer.dump(), s.auth()).status, 200);
+  expected[s.state["participant"]] = "more than 5000";
+  const auto exported = run_percept({"export", "--db", (*work / "db.sqlite").string()});
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  std::istringstream lines(exported.out);
+  std::size_t seen = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const auto p = nlohmann::json::parse(line);
+    const auto it = expected.find(p["participant"]);
+    if (it == expected.end()) continue;
+    ++seen;
+    ASSERT_EQ(p["trials"].size(), 1u) << "the answer is stored: " << line;
+    const auto& t = p["trials"][0];
+    ASSERT_EQ(t["report_errors"].size(), 1u) << line;
+    EXPECT_NE(t["report_errors"][0].get<std::string>().find(it->second), std::string::npos)
+        << t["report_errors"];
+    if (it->second != "first_move_ms") {
+      EXPECT_EQ(t["first_move_ms"], 5) << "the good one stays";
+    }
+  }
+  EXPECT_EQ(seen, expected.size());
 }
 
 TEST_F(ReportFieldsTest, ExportsReportEverything) {
@@ -224,7 +257,8 @@ TEST_F(ReportFieldsTest, ExportsReportEverything) {
             "first_move_ms,row_type,trial_id,field,value,language,started_at,finished_at,"
             "last_seen_at,exclude,recruitment_id,recruitment,environment,task_order,item_order,"
             "position_last,catch_discordant_pairs,catch_tolerance,screen_w,screen_h,"
-            "playback_clips,playback_samples,playback_in_sync_share,presented_frames,events");
+            "playback_clips,playback_samples,playback_in_sync_share,presented_frames,events,"
+            "report_errors");
   const std::string label = a.state["participant"];
   std::istringstream rows(csv.out);
   std::vector<std::string> flat, coherence;

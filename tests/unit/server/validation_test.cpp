@@ -178,40 +178,56 @@ TEST(Validation, DiscordantPairs) {
   EXPECT_EQ(discordant_pairs(tied, answer(R"([["c"],["b"],["a"]])")), 2);
 }
 
-// The page's reports are typed and closed: wrong types and unknown keys are 400.
+// The page's reports are typed and closed. A malformed one is left out and its refusal kept in
+// "report_errors" (the answer itself is taken: a page bug costs diagnostics, never an answer);
+// an unknown key is still a 400.
 TEST(Validation, ClientReports) {
-  const auto status_of_answer = [](const nlohmann::json& extra) {
+  const auto parsed = [](const nlohmann::json& extra) {
     nlohmann::json body = {{"trial_id", "trial-0001"},
                            {"position", 1},
                            {"task", "S1"},
                            {"client_duration_ms", 10},
                            {"ranking", nlohmann::json::array()}};
     body.update(extra);
-    try {
-      const auto r = parse_answer_request(body.dump());
-      return r.client.size() == extra.size() ? 200 : 500;
-    } catch (const RequestError& e) {
-      return e.status;
-    }
+    return parse_answer_request(body.dump());
   };
-  EXPECT_EQ(status_of_answer({{"display", {{"viewport", {1366, 768}}, {"scale", 1}}},
-                              {"playback", {{"seeks", 0}, {"in_sync_share", 1}}},
-                              {"events", {{{"t", 0}, {"type", "closeup"}, {"item", "i00"}}}},
-                              {"first_move_ms", 0}}),
-            200);
-  EXPECT_EQ(status_of_answer({{"display", {{"device_pixel_ratio", 0}}}}), 400);
-  EXPECT_EQ(status_of_answer({{"display", {{"fullscreen", 1}}}}), 400);
-  EXPECT_EQ(status_of_answer({{"display", {{"viewport", {1366, -1}}}}}), 400);
-  EXPECT_EQ(status_of_answer({{"playback", {{"stalls", -1}}}}), 400);
-  EXPECT_EQ(status_of_answer({{"playback", {{"fps", 25}}}}), 400);
-  // A forced choice logs its picks as "choose" (they were refused: every logged answer a 400).
-  EXPECT_EQ(status_of_answer(
-                {{"events", {{{"t", 5}, {"type", "choose"}, {"item", "i00"}, {"to", "A"}}}}}),
-            200);
-  EXPECT_EQ(status_of_answer({{"events", {{{"t", 5}, {"type", "pick"}}}}}), 400);
-  EXPECT_EQ(status_of_answer({{"events", {{{"t", -1}, {"type", "move"}}}}}), 400);
-  EXPECT_EQ(status_of_answer({{"events", {{{"t", 1}, {"type", "move"}, {"to", 3}}}}}), 400);
-  EXPECT_EQ(status_of_answer({{"first_move_ms", "soon"}}), 400);
+  // The refusals of a malformed report, each of whose keys is left out.
+  const auto refusals = [&](const nlohmann::json& extra) {
+    const auto r = parsed(extra);
+    for (auto it = extra.begin(); it != extra.end(); ++it)
+      EXPECT_FALSE(r.client.contains(it.key())) << it.key() << " kept";
+    EXPECT_EQ(r.payload, (nlohmann::json{{"ranking", nlohmann::json::array()}}));
+    return r.client.value("report_errors", nlohmann::json::array());
+  };
+  const nlohmann::json good = {{"display", {{"viewport", {1366, 768}}, {"scale", 1}}},
+                               {"playback", {{"seeks", 0}, {"in_sync_share", 1}}},
+                               {"events", {{{"t", 0}, {"type", "closeup"}, {"item", "i00"}}}},
+                               {"first_move_ms", 0}};
+  EXPECT_EQ(parsed(good).client, good) << "well-formed reports are kept as sent";
+  // A forced choice logs its picks as "choose" (once refused: every logged answer was lost).
+  EXPECT_EQ(parsed({{"events", {{{"t", 5}, {"type", "choose"}, {"item", "i00"}, {"to", "A"}}}}})
+                .client.count("report_errors"),
+            0u);
+  for (const nlohmann::json& bad :
+       {nlohmann::json{{"display", {{"device_pixel_ratio", 0}}}},
+        nlohmann::json{{"display", {{"fullscreen", 1}}}},
+        nlohmann::json{{"display", {{"viewport", {1366, -1}}}}},
+        nlohmann::json{{"playback", {{"stalls", -1}}}}, nlohmann::json{{"playback", {{"fps", 25}}}},
+        nlohmann::json{{"events", {{{"t", 5}, {"type", "pick"}}}}},
+        nlohmann::json{{"events", {{{"t", -1}, {"type", "move"}}}}},
+        nlohmann::json{{"events", {{{"t", 1}, {"type", "move"}, {"to", 3}}}}},
+        nlohmann::json{{"first_move_ms", "soon"}}})
+    EXPECT_EQ(refusals(bad).size(), 1u) << bad.dump();
+  const auto two = refusals({{"playback", {{"stalls", -1}}}, {"first_move_ms", "soon"}});
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NE(two[0].get<std::string>().find("playback.stalls"), std::string::npos) << two;
+  EXPECT_NE(two[1].get<std::string>().find("first_move_ms"), std::string::npos) << two;
+  // The other reports of the answer stay.
+  const auto mixed = parsed({{"display", {{"scale", 1}}}, {"playback", {{"fps", 25}}}});
+  EXPECT_EQ(mixed.client["display"], (nlohmann::json{{"scale", 1}}));
+  EXPECT_EQ(mixed.client["report_errors"].size(), 1u);
+  EXPECT_THROW(parsed({{"report_errors", {"forged"}}}), RequestError) << "not a key of the page";
+  EXPECT_THROW(parsed({{"colour", 1}}), RequestError);
   EXPECT_EQ(parse_session_request(R"({"environment": {"touch": false}})").environment["touch"],
             false);
   EXPECT_THROW(parse_session_request(R"({"environment": {"touch": false}, "x": 1})"), RequestError);

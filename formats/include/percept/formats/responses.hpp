@@ -31,6 +31,8 @@ struct Trial {
   bool practice = false;  // the analysis skips practice trials
   // What the page reported with the answer; absent when it sent nothing.
   std::optional<nlohmann::json> display, playback, events, first_move_ms;
+  // The refusals of the reports above that failed their check and were left out (strings).
+  std::optional<nlohmann::json> report_errors;
   // The kind's own keys, written beside the ones above (a kind never uses theirs).
   nlohmann::json fields = nlohmann::json::object();
 };
