@@ -52,6 +52,20 @@ async function refresh() {
     "Completed: completed participants without a failed attention (catch) trial, the participants percept analyze counts by default" +
     (s.completed_failed_catch ? ` (${s.completed_failed_catch} completed participant(s) left out for a failed catch trial).` : ".");
   tasks.appendChild(note);
+  // A page report that failed its check was left out of the answer (docs/formats.md): a bug of
+  // the page, worth knowing while the study runs.
+  const faulty = s.tasks.filter((t) => t.report_errors > 0);
+  if (faulty.length) {
+    const warn = document.createElement("p");
+    warn.className = "report-errors";
+    warn.setAttribute("role", "status");
+    const n = faulty.reduce((sum, t) => sum + t.report_errors, 0);
+    warn.textContent = `Check the participant page: ${n} answer${n === 1 ? "" : "s"} (` +
+      faulty.map((t) => `${t.task}: ${t.report_errors}`).join(", ") +
+      ") came with a page report (display, playback or events) that failed its check. The report was left out " +
+      "and the answer stored; the reasons are in the export's report_errors.";
+    tasks.appendChild(warn);
+  }
   for (const t of s.tasks) {
     if (!t.z_scores) continue;
     const h = document.createElement("h3");

@@ -83,6 +83,7 @@ try {
     assert.equal(trial.position, i + 1);
     assert.deepEqual(trial.ranking, real(expected[i].ranking));
     assert.ok(trial.client_duration_ms > 0 && trial.server_duration_ms > 0, "durations are recorded");
+    assert.equal(trial.report_errors, undefined, `the page's reports pass their check (${JSON.stringify(trial.report_errors)})`);
   });
   assert.deepEqual(p.assignment.task_order.slice(0, 2), expected.map((e) => e.task));
   assert.equal(criteriaTask, `criteria-${expected[1].task}`, "the criteria form asks about the second set");
@@ -100,6 +101,20 @@ try {
   await admin.waitForSelector("#tasks table");
   assert.match(await admin.textContent("#tasks"), /z-scores: S1/);
   assert.equal(await admin.locator("#main b").count(), 0);
+  assert.equal(await admin.locator(".report-errors").count(), 0, "no answer came with a report left out");
+  // A second participant whose page sends a malformed report: the answer is stored, the report
+  // left out, and the dashboard says so.
+  const json = (r) => r.json();
+  const session = await fetch(server.url + "api/session", { method: "POST", headers: { "Content-Type": "application/json" }, body: "{}" }).then(json);
+  const auth = { "Content-Type": "application/json", Authorization: `Bearer ${session.token}` };
+  const shown = (await fetch(server.url + "api/state", { headers: auth }).then(json)).tasks[0];
+  const stored = await fetch(server.url + "api/answer", { method: "POST", headers: auth, body: JSON.stringify({
+    trial_id: "trial-bad-playback", position: 1, task: shown.id, client_duration_ms: 10,
+    ranking: shown.items.map((it) => [it.id]), playback: { seeks: 2.5 } }) });
+  assert.equal(stored.status, 200, await stored.text());
+  await admin.reload();
+  await admin.waitForSelector("#tasks .report-errors");
+  assert.match(await admin.textContent(".report-errors"), new RegExp(`1 answer \\(${shown.id}: 1\\)`));
   console.log("column ranking: ok");
 } finally {
   await context.close();

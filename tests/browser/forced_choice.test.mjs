@@ -100,6 +100,7 @@ try {
     assert.equal(p.status, "completed");
     assert.deepEqual(p.trials.map((t) => t.choices.map((c) => [c.left, c.right, c.chosen])), expected[k], `participant ${k + 1}: the choices as made`);
     for (const [i, t] of p.trials.entries()) {
+      assert.equal(t.report_errors, undefined, `participant ${k + 1} task ${i + 1}: the page's reports pass their check (${JSON.stringify(t.report_errors)})`);
       const picks = (t.events || []).filter((e) => e.type === "choose");
       assert.ok(picks.length >= t.choices.length, `participant ${k + 1} task ${i + 1}: a "choose" event per pick (${JSON.stringify(t.events)})`);
       assert.ok(picks.every((e) => manifest.items.some((it) => it.id === e.item)), `participant ${k + 1} task ${i + 1}: events name real ids`);

@@ -62,6 +62,7 @@ nlohmann::json dashboard_summary(const Study& study, Store& db) {
   std::map<std::string, std::map<std::string, int>> by_condition;  // condition → status → n
   std::map<std::string, std::vector<Groups>> completed, live;
   std::map<std::string, std::vector<double>> durations;
+  std::map<std::string, std::size_t> report_errors;  // task → answers with a report left out
   std::size_t left_out_catch = 0;
 
   db.for_each_participant([&](const Participant& p) {
@@ -73,6 +74,7 @@ nlohmann::json dashboard_summary(const Study& study, Store& db) {
     for (const auto& t : trials) {
       times.push_back({{"task", t.task}, {"client_ms", t.client_duration_ms}});
       durations[t.task].push_back(t.client_duration_ms);
+      report_errors[t.task] += t.client.contains("report_errors");
       const Task* task = study.find_task(t.task);
       if (!task || !task->is_ranking() || task->practice || p.status == "abandoned") continue;
       Groups groups;
@@ -108,6 +110,7 @@ nlohmann::json dashboard_summary(const Study& study, Store& db) {
     nlohmann::json t = {{"task", task.id}, {"type", task.type()}};
     const auto& d = durations[task.id];
     t["answers"] = d.size();
+    t["report_errors"] = report_errors[task.id];
     if (!d.empty()) {
       double sum = 0;
       for (double v : d) sum += v;

@@ -164,6 +164,17 @@ TEST_F(ReportFieldsTest, BadSessionsAre400AndBadAnswerReportsAreLeftOut) {
     }
   }
   EXPECT_EQ(seen, expected.size());
+  // The dashboard counts them per task, so that a broken page shows while the study runs.
+  const std::string out = server->output();
+  const auto at = out.find("admin secret (shown once, stored hashed): ");
+  ASSERT_NE(at, std::string::npos) << out;
+  const auto summary =
+      nlohmann::json::parse(request(port(), "GET", "/api/admin/summary", "",
+                                    {{"Authorization", "Bearer " + out.substr(at + 42, 48)}})
+                                .body);
+  std::size_t counted = 0;
+  for (const auto& t : summary["tasks"]) counted += t["report_errors"].get<std::size_t>();
+  EXPECT_EQ(counted, expected.size()) << summary["tasks"];
 }
 
 TEST_F(ReportFieldsTest, ExportsReportEverything) {
