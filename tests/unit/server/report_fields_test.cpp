@@ -39,6 +39,16 @@ class ReportFieldsTest : public ::testing::Test {
     delete catch_order;
   }
   static unsigned short port() { return server->port; }
+  // GET /api/admin/summary with the secret the server printed at its start.
+  static nlohmann::json admin_summary() {
+    const std::string out = server->output();
+    const auto at = out.find("admin secret (shown once, stored hashed): ");
+    EXPECT_NE(at, std::string::npos) << out;
+    if (at == std::string::npos) return {};
+    return nlohmann::json::parse(request(port(), "GET", "/api/admin/summary", "",
+                                         {{"Authorization", "Bearer " + out.substr(at + 42, 48)}})
+                                     .body);
+  }
   static void expect_400(const Reply& r, const std::string& needle) {
     EXPECT_EQ(r.status, 400) << r.body;
     EXPECT_NE(r.body.find(needle), std::string::npos) << r.body;
@@ -165,13 +175,7 @@ TEST_F(ReportFieldsTest, BadSessionsAre400AndBadAnswerReportsAreLeftOut) {
   }
   EXPECT_EQ(seen, expected.size());
   // The dashboard counts them per task, so that a broken page shows while the study runs.
-  const std::string out = server->output();
-  const auto at = out.find("admin secret (shown once, stored hashed): ");
-  ASSERT_NE(at, std::string::npos) << out;
-  const auto summary =
-      nlohmann::json::parse(request(port(), "GET", "/api/admin/summary", "",
-                                    {{"Authorization", "Bearer " + out.substr(at + 42, 48)}})
-                                .body);
+  const auto summary = admin_summary();
   std::size_t counted = 0;
   for (const auto& t : summary["tasks"]) counted += t["report_errors"].get<std::size_t>();
   EXPECT_EQ(counted, expected.size()) << summary["tasks"];
@@ -209,13 +213,7 @@ TEST_F(ReportFieldsTest, ExportsReportEverything) {
             200);
 
   // The dashboard's live statistics leave practice trials out.
-  const std::string out = server->output();
-  const auto at = out.find("admin secret (shown once, stored hashed): ");
-  ASSERT_NE(at, std::string::npos) << out;
-  const auto summary =
-      nlohmann::json::parse(request(port(), "GET", "/api/admin/summary", "",
-                                    {{"Authorization", "Bearer " + out.substr(at + 42, 48)}})
-                                .body);
+  const auto summary = admin_summary();
   for (const auto& t : summary["tasks"]) {
     if (t["task"] == "flatness") {
       EXPECT_FALSE(t.contains("kendall_w")) << t;
