@@ -1,5 +1,6 @@
 // Shape checks of what the page reports besides the answer itself (docs/formats.md "HTTP
 // API"): every key optional, every key typed, no unknown key. Values are stored as sent.
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <string_view>
@@ -131,10 +132,16 @@ nlohmann::json checked_events(const nlohmann::json& value) {
     if (!e.contains("t")) bad(path + ".t", "is missing");
     number(e["t"], path + ".t", 0, 1e10, "must be a number of milliseconds, 0 or more");
     if (!e.contains("type")) bad(path + ".type", "is missing");
+    // A name, not a closed list: a task kind's page may log its own (forced_choice: choose)
+    // without a change here (docs/formats.md lists those the pages send).
     const auto& type = e["type"];
-    if (!type.is_string() || (type != "move" && type != "select" && type != "closeup" &&
-                              type != "scroll" && type != "fullscreen" && type != "choose"))
-      bad(path + ".type", "must be one of move, select, closeup, scroll, fullscreen, choose");
+    const auto is_name = [](const std::string& s) {
+      return !s.empty() && s.size() <= 32 && std::all_of(s.begin(), s.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || c == '_';
+      });
+    };
+    if (!type.is_string() || !is_name(type.get<std::string>()))
+      bad(path + ".type", "must be a name of 1 to 32 letters a-z or '_' (move, select, ...)");
     if (e.contains("item")) short_string(e["item"], path + ".item", 64);
     if (e.contains("to")) short_string(e["to"], path + ".to", 64);
   }

@@ -130,7 +130,7 @@ TEST_F(ReportFieldsTest, BadSessionsAre400AndBadAnswerReportsAreLeftOut) {
       {"display", {{"layout", std::string(33, 'x')}}, "display.layout"},
       {"playback", {{"in_sync_share", 1.5}}, "playback.in_sync_share"},
       {"playback", {{"seeks", 2.5}}, "playback.seeks"},
-      {"events", {{{"t", 1}, {"type", "jump"}}}, "events[0].type"},
+      {"events", {{{"t", 1}, {"type", "jump!"}}}, "events[0].type"},
       {"events", {{{"type", "move"}}}, "events[0].t"},
       {"events", {{{"t", 1}, {"type", "move"}, {"x", 1}}}, "unknown key 'x'"},
       {"events", "moves", "'events' must be an array"},

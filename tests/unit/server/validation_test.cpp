@@ -213,7 +213,8 @@ TEST(Validation, ClientReports) {
         nlohmann::json{{"display", {{"fullscreen", 1}}}},
         nlohmann::json{{"display", {{"viewport", {1366, -1}}}}},
         nlohmann::json{{"playback", {{"stalls", -1}}}}, nlohmann::json{{"playback", {{"fps", 25}}}},
-        nlohmann::json{{"events", {{{"t", 5}, {"type", "pick"}}}}},
+        nlohmann::json{{"events", {{{"t", 5}, {"type", "Pick!"}}}}},
+        nlohmann::json{{"events", {{{"t", 5}, {"type", std::string(33, 'a')}}}}},
         nlohmann::json{{"events", {{{"t", -1}, {"type", "move"}}}}},
         nlohmann::json{{"events", {{{"t", 1}, {"type", "move"}, {"to", 3}}}}},
         nlohmann::json{{"first_move_ms", "soon"}}})
