@@ -52,6 +52,7 @@ const queue = {
         // Refused for good (e.g. this position already holds an answer): keep going.
         console.warn("answer refused", r.status, r.json);
         this.store(this.load().slice(1));
+        if (r.status === 400 || r.status === 422) answerRefused();
         if (r.status === 401) break;
       } else {
         saveStatus.textContent = t(lang, "offline");
@@ -63,6 +64,15 @@ const queue = {
 };
 // Back online: resend now rather than at the end of the backoff.
 window.addEventListener("online", () => { queue.delay = 1000; if (queue.wake) queue.wake(); queue.flush(); });
+
+// A 400 or 422 means the page sent what the server cannot take: a fault of the page, not of
+// the participant, who is told so once, with the study's contact (the unsaved task comes back
+// before the end, see finish()).
+function answerRefused() {
+  if (document.getElementById("answer-refused")) return;
+  const contact = study && study.texts.contact ? study.texts.contact[lang] : "";
+  main.before(el("p", { class: "notice", id: "answer-refused", role: "alert", text: `${t(lang, "refused")} ${contact || ""}`.trim() }));
+}
 
 function showSaveStatus(pending) {
   saveStatus.textContent = pending ? t(lang, "pending", { n: pending }) : (state && state.answered ? t(lang, "saved") : "");

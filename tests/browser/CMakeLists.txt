@@ -15,9 +15,10 @@ endfunction()
 
 # The participant pages on a synthetic study: the flows, synced playback, and what a participant
 # sees at 1366×768, 1920×1080 and on a phone (size, direction, blinding, slow networks, axe-core),
-# and the pages that end a visit early (decline, study full, refused phone: codes, redirects).
+# and the pages that end a visit early (decline, study full, refused phone: codes, redirects), and
+# an answer the server refuses (the notice, and the task brought back).
 foreach(case column_ranking row_ranking touch sync presentation_rows presentation_columns forced_choice
-        recruitment)
+        recruitment refused_answer)
   percept_add_browser_test(${case} 180 browser)
 endforeach()
 # The analysis report as a reader sees it (analysis/, docs/analysis.md).
