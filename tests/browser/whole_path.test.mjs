@@ -159,11 +159,15 @@ try {
       assert.equal(Number(cells[0]), 2, `${task}: judges in the report`);
       assert.equal(Number(cells[1]), g(w.W, 3), `${task}: W in the report`);
       assert.equal(Number(cells[3]), g(w.chi2, 5), `${task}: chi2 in the report`);
+      // The report prints a z within 1e-9 of the largest |z| of 0 (the mean-0 scale's rounding
+      // noise on a middle item, 3.6e-16 in one run: html_scale_number).
+      const extent = Math.max(...th.z.filter(Number.isFinite).map(Math.abs));
       th.items.forEach((id, i) => {
         const label = r.labels[r.items.indexOf(id)];
         const zrow = section.match(new RegExp(`<tr><td>${label}</td><td>[^<]*</td><td>[^<]*</td><td>([^<]*)</td>`));
         assert.ok(zrow, `${task}: the report lists ${label}`);
-        if (Number.isFinite(th.z[i])) assert.equal(Number(zrow[1]), g(th.z[i], 4), `${task}: z(${id}) in the report`);
+        const shown = Math.abs(th.z[i]) < 1e-9 * extent ? 0 : g(th.z[i], 4);
+        if (Number.isFinite(th.z[i])) assert.equal(Number(zrow[1]), shown, `${task}: z(${id}) in the report`);
       });
     }
     console.log(`${s.config}: ${rankingTasks.length} ranking tasks, report = percept stats`);
