@@ -70,8 +70,8 @@ window.addEventListener("online", () => { queue.delay = 1000; if (queue.wake) qu
 // before the end, see finish()).
 function answerRefused() {
   if (document.getElementById("answer-refused")) return;
-  const contact = study && study.texts.contact ? study.texts.contact[lang] : "";
-  main.before(el("p", { class: "notice", id: "answer-refused", role: "alert", text: `${t(lang, "refused")} ${contact || ""}`.trim() }));
+  const contact = study.texts.contact ? study.texts.contact[lang] : "";
+  main.before(el("p", { class: "notice", id: "answer-refused", role: "alert", text: [t(lang, "refused"), contact].filter(Boolean).join(" ") }));
 }
 
 function showSaveStatus(pending) {

@@ -35,8 +35,9 @@ class SyncedLoops {
   follow(videos) {
     this.stop();
     for (const v of this.videos) {
-      this.stats.dropped += this.quality(v).droppedVideoFrames || 0;
-      this.stats.total += this.quality(v).totalVideoFrames || 0;
+      const q = this.quality(v);
+      this.stats.dropped += q.droppedVideoFrames || 0;
+      this.stats.total += q.totalVideoFrames || 0;
     }
     this.adopt(videos);
   }

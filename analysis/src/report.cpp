@@ -448,12 +448,12 @@ std::string summary_panel(const res::Task& t) {
   std::map<std::string, std::size_t> row;
   for (std::size_t k = 0; k < n; ++k) row[order[k]] = k;
   const double extent = extent_of({&cv.scale_z, &cv.ci_low_z, &cv.ci_high_z});
+  const auto z = [extent](double v) { return html_scale_number(v, extent); };
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = index_of(t, order[k]);
     const double y = static_cast<double>(k);
     if (ci) p.line(d(cv.ci_low_z[i]), y, d(cv.ci_high_z[i]), y, "#555", 1.5);
     const std::string& label = t.labels[i];
-    const auto z = [&](double v) { return html_scale_number(v, extent); };
     p.point(d(cv.scale_z[i]), y, svg::color(3), 4.5,
             label + ": " + z(cv.scale_z[i]) +
                 (ci ? " (" + z(cv.ci_low_z[i]) + " … " + z(cv.ci_high_z[i]) + ")" : ""));
@@ -682,10 +682,10 @@ std::string render_report_html(const res::Document& r) {
          "<th>Case V (JOD)</th><th>95 % interval</th></tr>";
     const double jod_extent = extent_of({&s.case_v.scale, &s.case_v.ci_low, &s.case_v.ci_high});
     const double z_extent = extent_of({&s.thesis.z});
+    const auto jod = [jod_extent](double v) { return html_scale_number(v, jod_extent); };
     for (const auto& id : s.scale_order) {
       const std::size_t i = index_of(t, id);
       const auto& cv = s.case_v;
-      const auto jod = [&](double v) { return html_scale_number(v, jod_extent); };
       h << "<tr><td>" << escape(t.labels[i]) << "</td><td>" << f(s.thesis.mean_rank[i])
         << "</td><td>" << f(s.thesis.p[i]) << "</td><td>"
         << html_scale_number(s.thesis.z[i], z_extent) << "</td><td>" << jod(cv.scale[i])

@@ -61,7 +61,9 @@ AnswerRequest parse_answer_request(std::string_view body) {
   if (r.payload.size() != 1) bad("an answer holds exactly one of " + keys);
   // The page's reports: one that fails its check is left out and its refusal kept in
   // "report_errors", so that a bug of the page costs its diagnostics, never the answer.
+  std::set<std::string_view> report_keys;  // those read below, whether sent or not
   const auto report = [&](const char* key, const auto& check) {
+    report_keys.insert(key);
     if (!j.contains(key)) return;
     try {
       r.client[key] = check(j.at(key));
@@ -81,8 +83,7 @@ AnswerRequest parse_answer_request(std::string_view body) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const auto& k = it.key();
     if (k != "trial_id" && k != "position" && k != "task" && k != "client_duration_ms" &&
-        !r.payload.contains(k) && k != "display" && k != "playback" && k != "events" &&
-        k != "first_move_ms")
+        !r.payload.contains(k) && !report_keys.count(k))
       bad(cat({"unknown key '", k.substr(0, 64), "'"}));
   }
   return r;
